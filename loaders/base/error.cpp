@@ -1,0 +1,54 @@
+// loaders/base/error.cpp — formatting of located errors and diagnostics.
+#include "loaders/base/error.h"
+
+#include <cstdio>
+
+namespace md3r {
+
+std::string SourceLoc::str() const {
+    std::string s = file;
+    if (line > 0) {
+        s.append(":").append(std::to_string(line));
+        if (column > 0) s.append(":").append(std::to_string(column));
+    }
+    if (offset >= 0) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "offset 0x%llx", static_cast<unsigned long long>(offset));
+        if (!s.empty()) s.append(": ");
+        s.append(buf);
+    }
+    return s;
+}
+
+std::string Error::str() const {
+    std::string loc = where.str();
+    if (loc.empty()) return message;
+    return loc.append(": ").append(message);
+}
+
+Error& Error::context(const std::string& outer) {
+    std::string m = outer;
+    message = m.append(": ").append(message);
+    return *this;
+}
+
+std::string Diagnostic::str() const {
+    std::string loc = where.str();
+    std::string out = severity == Severity::Warning ? "warning: " : "info: ";
+    if (!loc.empty()) out.append(loc).append(": ");
+    return out.append(message);
+}
+
+size_t Diagnostics::warning_count() const {
+    size_t n = 0;
+    for (const auto& d : items_) n += d.severity == Severity::Warning;
+    return n;
+}
+
+bool Diagnostics::contains(const std::string& needle) const {
+    for (const auto& d : items_)
+        if (d.message.find(needle) != std::string::npos) return true;
+    return false;
+}
+
+}  // namespace md3r

@@ -1,0 +1,5 @@
+file(GLOB _cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM _cli_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+md3r_add_module(md3r_cli SOURCES ${_cli_sources} DEPS md3r_base CLI11::CLI11)
+add_executable(md3render main.cpp)
+target_link_libraries(md3render PRIVATE md3r_cli)

@@ -1,0 +1,44 @@
+# Tests: one GoogleTest executable per module prefix of tests/unit/<module>_<topic>_test.cpp
+# (and tests/render/*_test.cpp as "render"), all linked against every module and tests/support.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+get_property(MD3R_ALL_MODULES GLOBAL PROPERTY MD3R_MODULES)
+
+file(GLOB _support CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(md3r_test_support STATIC ${_support})
+target_include_directories(md3r_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(md3r_test_support PUBLIC ${MD3R_ALL_MODULES} GTest::gtest)
+target_compile_definitions(md3r_test_support PUBLIC
+  MD3R_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MD3R_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+file(GLOB _unit CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
+file(GLOB _render CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*_test.cpp)
+set(_groups "")
+foreach(src ${_unit})
+  get_filename_component(n ${src} NAME_WE)
+  string(REGEX MATCH "^[a-z0-9]+" g ${n})
+  list(APPEND _src_${g} ${src})
+  list(APPEND _groups ${g})
+endforeach()
+foreach(src ${_render})
+  list(APPEND _src_render ${src})
+  list(APPEND _groups render)
+endforeach()
+list(REMOVE_DUPLICATES _groups)
+
+foreach(g ${_groups})
+  add_executable(test_${g} ${_src_${g}})
+  target_link_libraries(test_${g} PRIVATE md3r_test_support GTest::gtest_main)
+  gtest_discover_tests(test_${g} DISCOVERY_TIMEOUT 120 TEST_PREFIX "${g}."
+    PROPERTIES TIMEOUT 900 LABELS ${g})
+endforeach()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt AND MD3R_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
+  add_subdirectory(cli)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt AND MD3R_FUZZ)
+  add_subdirectory(fuzz)
+endif()
