@@ -1,0 +1,44 @@
+// renderer/texture/texture.h — in-memory MIP-mapped RGBA textures and filtered lookups.
+//
+// Built from a linear, straight-alpha ImageRGBA; stored premultiplied so filtering is correct.
+// Lookups take (s, t) in MD3/Q3 convention (t = 0 at the top, wrap addressing) and the screen-space
+// derivatives of (s, t) from ray differentials; zero derivatives give a bilinear lookup of level 0.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "loaders/base/image_data.h"
+#include "loaders/base/math.h"
+#include "renderer/core/mesh.h"
+
+namespace md3r {
+
+class Texture {
+public:
+    static std::shared_ptr<const Texture> create(const ImageRGBA& image);
+    // A 1x1 constant texture.
+    static std::shared_ptr<const Texture> constant(const vec4& rgba);
+
+    // Trilinear filtered lookup; returns linear RGB with *straight* alpha in .a.
+    vec4 sample(vec2 st, vec2 dst_dx = vec2(0.0f), vec2 dst_dy = vec2(0.0f)) const;
+    int width() const;
+    int height() const;
+    int levels() const;
+    bool has_alpha() const;  // any texel with alpha < 1
+    vec3 average() const;    // mean colour of the top level (for defaults / tests)
+
+private:
+    struct Level {
+        int w = 0, h = 0;
+        std::vector<float> rgba;  // premultiplied
+    };
+    std::vector<Level> levels_;
+    bool has_alpha_ = false;
+    vec4 bilinear(const Level& l, vec2 st) const;
+};
+
+// The engine-style alpha test mask of an image (8-bit unassociated alpha).
+AlphaMask make_alpha_mask(const ImageRGBA& image, AlphaMask::Func func);
+
+}  // namespace md3r
