@@ -31,6 +31,15 @@ struct Md3Tag {
     vec3 axis[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
 };
 
+// What the reader did to one surface's normals (filled by the normal fix-ups, see normal_fixups.h).
+struct Md3NormalReport {
+    int minus_z_fixed = 0;          // vertex-frames whose code 0x8000 was mapped to -Z
+    int rotation_deg = 0;           // 0, +90 or -90: rotation about +Z applied to the stored normals
+    bool recomputed = false;        // smooth normals recomputed from geometry for every frame
+    bool fitted = false;            // the frame-0 fit ran (surface has faces)
+    float fit_error_deg[4] = {0, 0, 0, 0};  // frame-0 mean angle vs geometry after rotating 0, +90, -90, 180
+};
+
 struct Md3Surface {
     std::string name;                          // lowercased, "_X" stripped
     std::vector<std::string> shaders;          // shader names as stored (may be junk)
@@ -42,6 +51,8 @@ struct Md3Surface {
     std::vector<uint16_t> normal_codes;        // raw codes, frame-major
     std::vector<vec3> normals;                 // decoded + fixed, frame-major, unit length
     uint64_t file_offset = 0;                  // byte offset of the surface header in the file
+    std::string stored_name;                   // name as stored (to the first NUL), for messages
+    Md3NormalReport normal_report;
 
     vec3 position(int frame, int v) const {
         const auto& p = xyz[static_cast<size_t>(frame) * num_verts + v];

@@ -4,6 +4,12 @@
 // structural problem is an Error located by file name and byte offset, e.g.
 //   "upper.md3: offset 0x1a4: surface 'u_torso': triangle 12 index 907 >= 880 vertices".
 // Non-fatal findings (engine limits exceeded, scaled tags, fix-ups applied) go to Diagnostics.
+//
+// Normals: decoded through normal_table(options.decode) and normalised before they are stored in
+// Md3Surface::normals (the Engine table is not exactly unit length); then the fix-ups of
+// normal_fixups.h run per surface, each reported as a warning naming the surface.
+// Tags are kept exactly as stored (possibly scaled); evaluate them with normalized_tag_lerp()
+// (tag_lerp.h). A byte-swapped (big-endian, ident "3PDI") file is recognised and rejected.
 #pragma once
 
 #include <cstddef>
@@ -25,6 +31,7 @@ struct Md3Options {
     // Hard caps against hostile files (see docs/limits.md).
     int max_frames = 4096;
     int max_surfaces = 256;
+    int max_shaders = 4096;        // per surface
     int max_tags = 256;
     int max_verts = 65536;
     int max_triangles = 131072;

@@ -21,6 +21,9 @@ enum class BvhPolicy { Refit, Rebuild, Auto };
 struct AccelStats {
     double last_commit_ms = 0.0;
     bool last_commit_refit = false;   // true when the refit builder was used for this commit
+    // Refit or Rebuild: the settings the last commit applied (Auto resolved, see bvh_policy.h).
+    BvhPolicy last_commit_policy = BvhPolicy::Rebuild;
+    uint64_t commits = 0;             // successful commit_frame calls so far
 };
 
 struct Hit {
@@ -50,7 +53,14 @@ public:
 
     virtual const TriangleMesh& mesh(uint32_t id) const = 0;
     virtual AccelStats stats() const = 0;
-    virtual BvhPolicy policy() const = 0;
+    virtual BvhPolicy policy() const = 0;   // as requested at create (may be Auto)
+
+    // Auto policy input: rays the caller expects to trace per frame (0 = unknown → Rebuild).
+    // Auto picks Refit only for single-step dynamic geometry and at most
+    // kAutoRefitMaxRaysPerFrame rays (renderer/accel/bvh_policy.h, docs/decisions/bvh-update.md).
+    virtual void set_expected_rays(uint64_t rays_per_frame) = 0;
+    // Refit settings only: make every n-th commit a full rebuild (n <= 0: never, the default).
+    virtual void force_rebuild_every(int n) = 0;
 };
 
 }  // namespace md3r

@@ -26,7 +26,15 @@ public:
     int height() const;
     int levels() const;
     bool has_alpha() const;  // any texel with alpha < 1
-    vec3 average() const;    // mean colour of the top level (for defaults / tests)
+    vec3 average() const;    // mean colour of level 0 (alpha-weighted, = the 1x1 level's straight colour)
+
+    // Bilinear lookup of one fractional MIP level (0 = full resolution, clamped to [0, levels-1]),
+    // trilinear between floor(lod) and floor(lod)+1; straight alpha. sample() = sample_lod(st, lod(...)).
+    vec4 sample_lod(vec2 st, float lod) const;
+    // The LOD sample() uses: log2 of the longer st-derivative vector measured in level-0 texels.
+    float lod(vec2 dst_dx, vec2 dst_dy) const;
+    int level_width(int level) const;
+    int level_height(int level) const;
 
 private:
     struct Level {
@@ -38,7 +46,8 @@ private:
     vec4 bilinear(const Level& l, vec2 st) const;
 };
 
-// The engine-style alpha test mask of an image (8-bit unassociated alpha).
+// The engine-style alpha test mask of an image (8-bit unassociated alpha of level 0,
+// round(alpha * 255), row 0 = top).
 AlphaMask make_alpha_mask(const ImageRGBA& image, AlphaMask::Func func);
 
 }  // namespace md3r

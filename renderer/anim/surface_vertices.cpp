@@ -1,0 +1,50 @@
+// renderer/anim/surface_vertices.cpp — per-surface vertex lerp and world transform.
+#include "renderer/anim/surface_vertices.h"
+
+#include <algorithm>
+
+namespace md3r {
+
+mat4 orientation_matrix(const Orientation& o) {
+    mat4 m(1.0f);
+    m[0] = vec4(o.axis[0], 0.0f);
+    m[1] = vec4(o.axis[1], 0.0f);
+    m[2] = vec4(o.axis[2], 0.0f);
+    m[3] = vec4(o.origin, 1.0f);
+    return m;
+}
+
+void init_surface_mesh(const Md3Surface& surface, int time_steps, TriangleMesh& mesh) {
+    mesh.indices.clear();
+    mesh.indices.reserve(surface.triangles.size() * 3);
+    for (const auto& t : surface.triangles) mesh.indices.insert(mesh.indices.end(), t.begin(), t.end());
+    mesh.uvs = surface.st;
+    mesh.allocate(static_cast<uint32_t>(surface.num_verts), std::max(1, time_steps), true);
+}
+
+void write_surface_vertices(const Md3Surface& s, const FrameBlend& blend, const mat4& to_world, int step,
+                            TriangleMesh& mesh) {
+    const int n = s.num_verts;
+    if (n == 0 || s.num_frames == 0) return;
+    const int fa = std::clamp(blend.frame_a, 0, s.num_frames - 1);
+    const int fb = std::clamp(blend.frame_b, 0, s.num_frames - 1);
+    const float w = blend.alpha;
+    const mat3 normal_m = glm::transpose(glm::inverse(mat3(to_world)));
+    std::vector<vec3>* normals = step < static_cast<int>(mesh.normals.size()) ? &mesh.normals[step] : nullptr;
+    for (int v = 0; v < n; ++v) {
+        vec3 p = s.position(fa, v);
+        vec3 nrm = s.normal(fa, v);
+        if (w != 0.0f && fa != fb) {
+            p = p * (1.0f - w) + s.position(fb, v) * w;
+            nrm = nrm * (1.0f - w) + s.normal(fb, v) * w;
+        }
+        mesh.set_position(step, static_cast<uint32_t>(v), vec3(to_world * vec4(p, 1.0f)));
+        if (normals) {
+            vec3 wn = normal_m * nrm;
+            float len = glm::length(wn);
+            (*normals)[v] = len > 0.0f ? wn / len : vec3(0, 1, 0);
+        }
+    }
+}
+
+}  // namespace md3r

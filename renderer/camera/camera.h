@@ -1,0 +1,56 @@
+// renderer/camera/camera.h — thin-lens perspective camera with K poses across the shutter.
+//
+// Conventions: film coordinates are continuous pixels, x right, y down, (0,0) = top-left corner of
+// the image. Camera space is OpenGL-like: right-handed, the camera looks down -Z, +Y up, +X right.
+// The ray's time in [0,1] selects a pose: poses are equidistant across the shutter and lerped
+// between the two that bracket time * (K - 1), exactly as the meshes' time steps, so camera motion
+// blur uses the same time samples as the characters.
+#pragma once
+
+#include <vector>
+
+#include "loaders/base/math.h"
+#include "renderer/core/ray.h"
+
+namespace md3r {
+
+struct CameraPose {
+    vec3 position{0.0f, 0.0f, 0.0f};
+    vec3 look_at{0.0f, 0.0f, -1.0f};
+    vec3 up{0.0f, 1.0f, 0.0f};
+    float fov_y_deg = 40.0f;  // full vertical field of view
+};
+
+// A primary ray plus its x/y differential rays (one pixel apart, same lens and time sample).
+struct CameraRay {
+    Ray ray;
+    vec3 dx_origin{0.0f}, dx_dir{0.0f};
+    vec3 dy_origin{0.0f}, dy_dir{0.0f};
+};
+
+// Vertical fov (degrees) of a lens of focal length f (mm) on a sensor of the given height (mm).
+float fov_from_focal_length(float focal_mm, float sensor_height_mm);
+// Aperture radius in metres of focal length f (mm) at f-stop N: (f / N) / 2.
+float aperture_radius_from_fstop(float focal_mm, float fstop);
+
+class Camera {
+public:
+    std::vector<CameraPose> poses{CameraPose{}};  // K >= 1 poses, shutter open .. close
+    int width = 64, height = 64;
+    float aperture_radius = 0.0f;  // metres; 0 = pinhole
+    float focus_distance = 1.0f;   // metres, along the view axis
+    float near_clip = 0.01f, far_clip = 1000.0f;  // only for world_to_ndc
+
+    CameraPose pose_at(float time) const;
+    // Ray through film point (pixels), lens sample in [0,1)^2, time in [0,1].
+    CameraRay generate_ray(vec2 film, vec2 lens_u, float time) const;
+    // World → camera (view) matrix at time.
+    mat4 world_to_camera(float time) const;
+    // World → NDC ([-1,1]^3, OpenGL projection) at time, aspect = width / height.
+    mat4 world_to_ndc(float time) const;
+    // Film position (pixels) of a world point at time; false when behind the camera.
+    bool project(const vec3& p, float time, vec2& film) const;
+    float aspect() const { return height > 0 ? static_cast<float>(width) / static_cast<float>(height) : 1.0f; }
+};
+
+}  // namespace md3r

@@ -1,0 +1,39 @@
+// renderer/core/sampling.h — sampling warps from [0,1)^2 to directions and disks, with their pdfs.
+// Directions are in a local frame with the normal along +Z.
+#pragma once
+
+#include "loaders/base/math.h"
+
+namespace md3r {
+
+inline constexpr float kPi = 3.14159265358979323846f;
+inline constexpr float kInvPi = 0.31830988618379067154f;
+
+// Concentric (Shirley–Chiu) map to the unit disk.
+vec2 sample_concentric_disk(vec2 u);
+// Cosine-weighted hemisphere around +Z; pdf = cos(theta) / pi.
+vec3 sample_cosine_hemisphere(vec2 u);
+inline float cosine_hemisphere_pdf(float cos_theta) { return cos_theta > 0.0f ? cos_theta * kInvPi : 0.0f; }
+// Uniform sphere; pdf = 1 / (4 pi).
+vec3 sample_uniform_sphere(vec2 u);
+inline float uniform_sphere_pdf() { return 1.0f / (4.0f * kPi); }
+// Uniform cone around +Z with half-angle acos(cos_max); pdf = 1 / (2 pi (1 - cos_max)).
+vec3 sample_uniform_cone(vec2 u, float cos_max);
+float uniform_cone_pdf(float cos_max);
+
+// Isotropic GGX (Trowbridge–Reitz) with alpha = roughness^2, in the local frame (n = +Z).
+float ggx_d(const vec3& h, float alpha);
+// Smith masking G1 for direction w.
+float ggx_g1(const vec3& w, float alpha);
+// Heitz 2018 visible-normal sampling: microfacet normal h for view direction wo (wo.z > 0).
+vec3 sample_ggx_vndf(const vec3& wo, float alpha, vec2 u);
+// Density of h under VNDF sampling: G1(wo) max(0, wo.h) D(h) / wo.z.
+float ggx_vndf_pdf(const vec3& wo, const vec3& h, float alpha);
+
+// Power heuristic (beta = 2) for MIS.
+inline float power_heuristic(float pdf_a, float pdf_b) {
+    const float a = pdf_a * pdf_a, b = pdf_b * pdf_b;
+    return a + b > 0.0f ? a / (a + b) : 0.0f;
+}
+
+}  // namespace md3r

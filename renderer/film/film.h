@@ -1,0 +1,65 @@
+// renderer/film/film.h — per-pixel accumulation of beauty and first-hit AOVs → FrameImage.
+//
+// Each pixel is written by exactly one tile task, in fixed sample order, so the merge is just the
+// disjoint union of tiles (deterministic). Beauty RGBA, albedo and normal are filter-weighted
+// means; depth, ids and motion are taken from the pixel's sample nearest the pixel centre
+// (first in sample order on ties), because averaging them is meaningless.
+//
+// Output channels: R,G,B,A (half; RGB premultiplied by coverage as usual for EXR), albedo.R/G/B
+// (half), N.x/N.y/N.z (half, world space, renormalised mean), Z (float, camera-space distance
+// along the view axis; 0 = no hit), id.object/id.part/id.surface (float, id + 1, 0 = background),
+// motion.x/motion.y (float, pixels, film position at shutter close minus open, y down).
+#pragma once
+
+#include <vector>
+
+#include "loaders/base/math.h"
+#include "renderer/output/frame_image.h"
+
+namespace md3r {
+
+// What one camera sample produced.
+struct FilmSample {
+    vec3 radiance{0.0f};
+    float alpha = 0.0f;      // coverage of a non-background primary hit (0..1)
+    bool hit = false;        // primary hit (AOVs valid)
+    vec3 albedo{0.0f};
+    vec3 normal{0.0f};
+    float depth = 0.0f;
+    float ids[3] = {0.0f, 0.0f, 0.0f};  // already id + 1
+    vec2 motion{0.0f};
+    // Shadow catcher at the primary hit: direct light with and without occluders (luminance).
+    bool catcher = false;
+    float catcher_occluded = 0.0f, catcher_unoccluded = 0.0f;
+};
+
+struct PixelAccum {
+    vec3 rgb{0.0f};
+    float alpha = 0.0f;
+    float weight = 0.0f;
+    vec3 albedo{0.0f};
+    vec3 normal{0.0f};
+    float best_d2 = 1e30f;
+    float depth = 0.0f;
+    float ids[3] = {0.0f, 0.0f, 0.0f};
+    vec2 motion{0.0f};
+    float catcher_weight = 0.0f, catcher_occ = 0.0f, catcher_unocc = 0.0f;
+};
+
+class Film {
+public:
+    Film(int width, int height);
+    int width() const { return w_; }
+    int height() const { return h_; }
+    // offset: sample position minus pixel centre (pixels); weight: filter weight (> 0).
+    void add(int x, int y, const FilmSample& s, vec2 offset, float weight);
+    const PixelAccum& pixel(int x, int y) const { return px_[static_cast<size_t>(y) * w_ + x]; }
+    // Resolve to channels (see header comment).
+    FrameImage resolve() const;
+
+private:
+    int w_, h_;
+    std::vector<PixelAccum> px_;
+};
+
+}  // namespace md3r

@@ -1,0 +1,127 @@
+// renderer/integrator/render_frame.cpp — the tile loop: TBB tiles in a task_arena, FTZ/DAZ per
+// tile task, deterministic per-sample RNG, film resolve, ray counts summed in tile order.
+#include "renderer/integrator/render_frame.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "renderer/core/tiles.h"
+#include "renderer/film/film.h"
+#include "renderer/integrator/path_tracer.h"
+
+namespace md3r {
+
+namespace {
+
+bool materials_all_opaque(const RenderScene& scene) {
+    for (const auto& m : scene.materials)
+        if (m.kind != Material::Opaque) return false;
+    return true;
+}
+
+}  // namespace
+
+Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings& settings, RenderProgress* progress,
+                                  RenderStats* stats) {
+    if (!scene.accel) return fail(SourceLoc{}, "render_frame: no accel");
+    if (settings.width <= 0 || settings.height <= 0 || settings.width > 65536 || settings.height > 65536)
+        return fail(SourceLoc{}, "render_frame: invalid resolution " + std::to_string(settings.width) + "x" +
+                                     std::to_string(settings.height));
+    if (settings.spp <= 0) return fail(SourceLoc{}, "render_frame: spp must be > 0");
+    if (settings.max_depth < 0) return fail(SourceLoc{}, "render_frame: max_depth must be >= 0");
+    if (!(settings.filter_radius > 0.0f) || settings.filter_radius > 8.0f)
+        return fail(SourceLoc{}, "render_frame: filter_radius must be in (0, 8]");
+    if (settings.threads < 0) return fail(SourceLoc{}, "render_frame: threads must be >= 0");
+
+    const auto t_start = std::chrono::steady_clock::now();
+
+    // The camera renders at the settings' resolution.
+    RenderScene local = scene;
+    local.camera.width = settings.width;
+    local.camera.height = settings.height;
+
+    TraceContext ctx;
+    ctx.scene = &local;
+    ctx.settings = &settings;
+    ctx.all_opaque = materials_all_opaque(local);
+    ctx.diff_scale = std::max(0.125f, 1.0f / std::sqrt(static_cast<float>(settings.spp)));
+
+    const PixelFilter filter{settings.filter, settings.filter_radius};
+    Film film(settings.width, settings.height);
+    const std::vector<Tile> tiles = make_tiles(settings.width, settings.height, settings.tile_size);
+    std::vector<uint64_t> tile_rays(tiles.size(), 0);
+    const uint64_t total = static_cast<uint64_t>(settings.width) * settings.height * settings.spp;
+    std::atomic<bool> cancelled{false};
+
+    auto render_tile = [&](const Tile& tile) {
+        if ((progress && progress->cancel.load()) || cancelled.load()) {
+            cancelled = true;
+            return;
+        }
+        ScopedFtzDaz ftz;
+        uint64_t rays = 0;
+        const float spp_f = static_cast<float>(settings.spp);
+        for (int y = tile.y0; y < tile.y1; ++y)
+            for (int x = tile.x0; x < tile.x1; ++x) {
+                // Per-pixel shift of the stratified time samples (Cranley–Patterson rotation).
+                const float shift = SampleRng(settings.seed, settings.frame, x, y, -1).uniform(4);
+                for (int s = 0; s < settings.spp; ++s) {
+                    const SampleRng rng(settings.seed, settings.frame, x, y, s);
+                    const vec2 off = (rng.uniform2(0) * 2.0f - vec2(1.0f)) * settings.filter_radius;
+                    const float w = filter.eval(off.x) * filter.eval(off.y);
+                    float t = (static_cast<float>(s) + rng.uniform(4)) / spp_f + shift;
+                    t -= std::floor(t);
+                    t = std::clamp(t, 0.0f, 0.99999994f);
+                    const vec2 film_pos(static_cast<float>(x) + 0.5f + off.x, static_cast<float>(y) + 0.5f + off.y);
+                    const CameraRay cr = local.camera.generate_ray(film_pos, rng.uniform2(2), t);
+                    const FilmSample fs = trace_camera_sample(ctx, cr, rng, rays);
+                    film.add(x, y, fs, off, w);
+                }
+            }
+        tile_rays[tile.index] = rays;
+        if (progress) {
+            const uint64_t n = static_cast<uint64_t>(tile.x1 - tile.x0) * (tile.y1 - tile.y0) * settings.spp;
+            const uint64_t done = progress->samples_done.fetch_add(n) + n;
+            if (progress->callback) {
+                std::lock_guard<std::mutex> lock(progress->mutex);
+                progress->callback(done, total);
+            }
+        }
+    };
+
+    const int threads = settings.threads > 0 ? settings.threads : tbb::task_arena::automatic;
+    tbb::task_arena arena(threads);
+    arena.execute([&] {
+        tbb::parallel_for(tbb::blocked_range<size_t>(0, tiles.size(), 1), [&](const tbb::blocked_range<size_t>& r) {
+            for (size_t i = r.begin(); i != r.end(); ++i) render_tile(tiles[i]);
+        });
+    });
+    if (cancelled.load()) return fail(SourceLoc{}, "render cancelled");
+
+    uint64_t rays = 0;
+    for (uint64_t r : tile_rays) rays += r;
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+
+    FrameImage img = film.resolve();
+    img.world_to_camera = local.camera.world_to_camera(0.5f);
+    img.world_to_ndc = local.camera.world_to_ndc(0.5f);
+    img.frame = settings.frame;
+    img.spp = settings.spp;
+    img.render_seconds = seconds;
+    RenderStats st;
+    st.rays = rays;
+    st.camera_samples = total;
+    st.seconds = seconds;
+    img.extra["rays"] = std::to_string(rays);
+    img.extra["mrays_per_s"] = std::to_string(st.mrays_per_second());
+    if (stats) *stats = st;
+    return img;
+}
+
+}  // namespace md3r

@@ -1,0 +1,64 @@
+// renderer/integrator/render_scene.h — what the path tracer renders (scene + settings + progress).
+//
+// The integrator reads only these records and the accel; it never sees loaders or animation.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <vector>
+
+#include "renderer/accel/accel.h"
+#include "renderer/camera/camera.h"
+#include "renderer/film/filter.h"
+#include "renderer/light/light.h"
+#include "renderer/material/material.h"
+
+namespace md3r {
+
+// Which estimators carry direct light (for validation; Mis is the production setting).
+// Bsdf: emission found by BSDF sampling only (delta lights are still sampled explicitly);
+// Light: next-event estimation only (camera rays still see lights); Mis: both, power heuristic.
+enum class Sampling { Bsdf, Light, Mis };
+
+struct RenderSettings {
+    int width = 64, height = 64;  // override camera.width/height
+    int spp = 16;
+    int max_depth = 8;            // path vertices that receive next-event estimation / bounce
+    uint64_t seed = 0;
+    int frame = 0;
+    bool transparent_film = false;  // background seen by camera rays adds no radiance (RGB premultiplied)
+    FilterKind filter = FilterKind::BlackmanHarris;
+    float filter_radius = 1.5f;
+    int tile_size = 16;
+    int threads = 0;              // 0 = all cores (tbb::task_arena)
+    Sampling sampling = Sampling::Mis;
+    bool russian_roulette = true;
+    int rr_start_depth = 3;
+};
+
+struct RenderScene {
+    const Accel* accel = nullptr;       // committed
+    std::vector<Material> materials;    // indexed by TriangleMesh::material (out of range: grey diffuse)
+    LightList lights;
+    Camera camera;
+};
+
+// Progress: `callback(done, total)` counts camera samples and is called after each finished tile
+// (from worker threads, serialised by `mutex`). Set `cancel` to stop between tiles.
+struct RenderProgress {
+    std::function<void(uint64_t done, uint64_t total)> callback;
+    std::atomic<bool> cancel{false};
+    std::atomic<uint64_t> samples_done{0};
+    std::mutex mutex;
+};
+
+struct RenderStats {
+    uint64_t rays = 0;            // closest-hit + shadow queries, summed over tiles in tile order
+    uint64_t camera_samples = 0;
+    double seconds = 0.0;
+    double mrays_per_second() const { return seconds > 0.0 ? static_cast<double>(rays) / seconds * 1e-6 : 0.0; }
+};
+
+}  // namespace md3r

@@ -1,0 +1,43 @@
+// renderer/light/light.h — light interface for next-event estimation and MIS.
+//
+// All pdfs are per unit solid angle at the shading point. Infinite lights (environments, sun)
+// are reached by rays that miss the scene; area lights (sphere, quad) are analytic shapes that
+// are not in the accel: the integrator intersects them itself (intersect()). Lights do not
+// occlude one another.
+#pragma once
+
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "loaders/base/math.h"
+#include "renderer/core/ray.h"
+
+namespace md3r {
+
+struct LightSample {
+    vec3 wi{0.0f};        // unit direction from the shading point towards the light
+    float dist = std::numeric_limits<float>::infinity();  // distance to the sampled point (inf: infinite light)
+    vec3 radiance{0.0f};  // incident radiance (delta lights: irradiance at normal incidence)
+    float pdf = 0.0f;     // solid angle (delta lights: 1)
+    bool delta = false;
+};
+
+class Light {
+public:
+    virtual ~Light() = default;
+    virtual LightSample sample(const vec3& p, vec2 u) const = 0;
+    // Solid-angle density with which sample() would produce wi from p (0 for delta lights).
+    virtual float pdf(const vec3& p, const vec3& wi) const = 0;
+    // Radiance arriving along -dir from this light: for infinite lights the radiance seen by a ray
+    // escaping in direction dir; for area lights the radiance of the surface point hit by the ray.
+    virtual vec3 radiance(const vec3& dir) const = 0;
+    // Area lights: nearest hit distance in (tmin, tmax). Infinite lights: false.
+    virtual bool intersect(const Ray& /*ray*/, float& /*t*/) const { return false; }
+    virtual bool infinite() const = 0;
+    virtual bool delta() const { return false; }
+};
+
+using LightList = std::vector<std::shared_ptr<const Light>>;
+
+}  // namespace md3r

@@ -1,0 +1,27 @@
+// renderer/light/light_selection.h — picking one light for next-event estimation.
+// Uniform selection: every light has probability 1 / N (power-based selection is not implemented).
+#pragma once
+
+#include "renderer/light/light.h"
+
+namespace md3r {
+
+class LightSelector {
+public:
+    explicit LightSelector(const LightList& lights) : lights_(&lights) {}
+    // Index of the chosen light for u in [0,1), and its probability; -1 when there are no lights.
+    int pick(float u, float& prob) const {
+        const int n = static_cast<int>(lights_->size());
+        if (n == 0) { prob = 0.0f; return -1; }
+        int i = static_cast<int>(u * static_cast<float>(n));
+        if (i >= n) i = n - 1;
+        prob = 1.0f / static_cast<float>(n);
+        return i;
+    }
+    float probability(int) const { return lights_->empty() ? 0.0f : 1.0f / static_cast<float>(lights_->size()); }
+
+private:
+    const LightList* lights_;
+};
+
+}  // namespace md3r

@@ -1,0 +1,38 @@
+// renderer/material/material.h — the renderer's surface description (one per mesh material index).
+//
+// Kinds: Opaque (BSDF); Cutout (alpha-tested: base alpha < alpha_cutoff lets rays through, both
+// camera and shadow rays); Additive (emissive glow = base texture × base_factor × emission_scale,
+// never occludes: rays continue through it, picking up its emission); Translucent (alpha-blended:
+// a ray passes with probability 1 - alpha, shadow rays are attenuated by 1 - alpha); Hidden
+// (never drawn; rays pass through).
+#pragma once
+
+#include <memory>
+
+#include "loaders/base/math.h"
+#include "renderer/texture/texture.h"
+
+namespace md3r {
+
+struct Material {
+    enum Kind { Opaque, Cutout, Additive, Translucent, Hidden };
+    Kind kind = Opaque;
+    bool two_sided = false;
+    std::shared_ptr<const Texture> base;   // linear RGB + straight alpha; null = white
+    vec3 base_factor{1.0f};
+    float roughness = 0.6f;                // perceptual; GGX alpha = roughness^2
+    float specular = 0.04f;                // F0 of the GGX lobe (0 disables the lobe)
+    vec3 emission{0.0f};                   // radiance added at the surface (× emission_scale)
+    float emission_scale = 1.0f;
+    bool unlit = false;                    // base colour is shown as radiance, no lighting
+    float alpha_cutoff = 0.5f;             // Cutout threshold on base alpha
+    // Shadow catcher (turntable ground): in the beauty the surface itself is transparent and its
+    // alpha carries the shadow amount: alpha = 1 - E_occluded / E_unoccluded of the direct light.
+    bool shadow_catcher = false;
+
+    // Base colour and straight alpha at st (derivatives for filtering; zero = point lookup).
+    vec4 base_color(vec2 st, vec2 dst_dx = vec2(0.0f), vec2 dst_dy = vec2(0.0f)) const;
+    bool emissive() const { return emission.r > 0.0f || emission.g > 0.0f || emission.b > 0.0f; }
+};
+
+}  // namespace md3r

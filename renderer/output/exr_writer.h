@@ -1,0 +1,32 @@
+// renderer/output/exr_writer.h — the frame's multi-channel EXR (OpenEXR 3.1 directly) and reading it back.
+//
+// One single-part scanline file per frame, lossless compression, every FrameImage channel under its
+// own name as half or float, standard camera attributes plus render:* metadata. Written atomically.
+#pragma once
+
+#include <filesystem>
+
+#include "loaders/base/expected.h"
+#include "renderer/output/frame_image.h"
+
+namespace md3r {
+
+struct ExrOptions {
+    enum class Compression { None, Zip, Zips, Piz };  // lossless only: data AOVs must survive exactly
+    Compression compression = Compression::Zip;
+    int threads = 0;  // OpenEXR global thread pool size for compression; 0 = hardware threads
+};
+
+// Writes fb to path (atomically: temp file + rename). Requires width, height > 0, at least one
+// channel, unique non-empty channel names and width*height values per channel. Half channels:
+// finite values are clamped to +-65504, NaN is written as 0.
+// Attributes: worldToCamera, worldToNDC (m44f, Imath row-vector layout of the glm matrices),
+// framesPerSecond (rational), render:frame (int), render:spp (int), render:seconds (float),
+// render:<key> (string) for every fb.extra entry.
+Expected<void> write_exr(const FrameImage& fb, const std::filesystem::path& path, const ExrOptions& options = {});
+
+// Reads any scanline/tiled single-part EXR: all channels as float (in file order, i.e. sorted by
+// name), half flag from the file, and the attributes above back into the FrameImage fields.
+Expected<FrameImage> read_exr(const std::filesystem::path& path);
+
+}  // namespace md3r

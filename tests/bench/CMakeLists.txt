@@ -1,0 +1,4 @@
+# tests/bench — bench_bvh: per-frame BVH commit time and incoherent-ray throughput through
+# md3r::Accel for refit vs rebuild vs motion blur (results: docs/decisions/bvh-update.md).
+add_executable(bench_bvh bench_bvh.cpp bench_character.cpp)
+target_link_libraries(bench_bvh PRIVATE md3r_accel TBB::tbb)

@@ -1,0 +1,99 @@
+// tests/render/mis_test.cpp — BSDF-only, light-only and MIS sampling agree (and match the analytic
+// irradiance of a sphere light) on a Lambert plane lit by a small sphere light.
+//
+// Mode agreement is tested pixel by pixel: d_i = A_i - B_i has zero expectation when both are
+// unbiased, so |mean(d)| < 5 * stderr(d). The analytic check uses the sphere's exact irradiance
+// E = pi L (r/d)^2 cos(theta) evaluated at each pixel centre's ground point.
+#include <gtest/gtest.h>
+
+#include "renderer/light/area_lights.h"
+#include "renderer/light/sun.h"
+#include "tests/render/render_test_scene.h"
+
+namespace md3r::test {
+
+namespace {
+
+struct SphereLightScene {
+    TestScene ts;
+    vec3 center{0.0f, 1.0f, 0.0f};
+    float radius = 0.25f;
+    float Le = 8.0f;
+    float rho = 0.5f;
+    SphereLightScene() {
+        ts.add(make_ground(0.0f, 50.0f), lambert(vec3(rho)));
+        EXPECT_TRUE(ts.commit());
+        ts.scene.lights.push_back(std::make_shared<SphereLight>(center, radius, vec3(Le)));
+        // Look down at ground to the side of the light, light outside the view.
+        look(ts.scene.camera, vec3(0.8f, 2.5f, 0.0f), vec3(0.8f, 0.0f, 0.0f), vec3(0, 0, -1), 20.0f);
+    }
+    FrameImage render(Sampling mode, int spp) {
+        RenderSettings s = box_settings(16, 16, spp);
+        s.sampling = mode;
+        s.max_depth = 1;  // direct light only, so the analytic value is exact
+        s.seed = 100 + static_cast<int>(mode);
+        return ts.render(s);
+    }
+    double analytic(int x, int y) const {
+        const CameraRay cr = ts.scene.camera.generate_ray(vec2(x + 0.5f, y + 0.5f), vec2(0.5f), 0.5f);
+        const float t = -cr.ray.origin.y / cr.ray.dir.y;
+        const vec3 p = cr.ray.origin + t * cr.ray.dir;
+        const vec3 d = center - p;
+        const float dist = glm::length(d);
+        const float cos_theta = d.y / dist;
+        return rho * Le * (radius / dist) * (radius / dist) * cos_theta;  // rho/pi * pi L sin^2 cos
+    }
+};
+
+Stats diff_stats(const FrameImage& a, const FrameImage& b) {
+    FrameImage d = a;
+    for (auto& c : d.channels) {
+        const OutputChannel* cb = b.find(c.name);
+        for (size_t i = 0; i < c.data.size(); ++i) c.data[i] -= cb->data[i];
+    }
+    return region_stats(d, "R", 0, 0, a.width, a.height);
+}
+
+}  // namespace
+
+TEST(Mis, BsdfLightAndMisSamplingAgreeWithinNoise) {
+    SphereLightScene sc;
+    sc.ts.scene.camera.width = 16;
+    sc.ts.scene.camera.height = 16;
+    const FrameImage bsdf = sc.render(Sampling::Bsdf, 1024);
+    const FrameImage light = sc.render(Sampling::Light, 256);
+    const FrameImage mis = sc.render(Sampling::Mis, 256);
+    for (auto [a, b, what] : {std::tuple{&bsdf, &light, "bsdf-light"}, std::tuple{&bsdf, &mis, "bsdf-mis"},
+                              std::tuple{&light, &mis, "light-mis"}}) {
+        const Stats d = diff_stats(*a, *b);
+        EXPECT_NEAR(d.mean, 0.0, 5.0 * d.stderr_) << what << " stderr " << d.stderr_;
+    }
+    // All three against the analytic irradiance (pixel-centre evaluation; footprint error < 0.2%).
+    double expected = 0.0;
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 16; ++x) expected += sc.analytic(x, y);
+    expected /= 256.0;
+    for (const FrameImage* img : {&bsdf, &light, &mis}) {
+        const Stats st = region_stats(*img, "R", 0, 0, 16, 16);
+        // stderr over pixels includes the (small) spatial variation: conservative.
+        EXPECT_NEAR(st.mean, expected, 5.0 * st.stderr_ + 0.003 * expected);
+    }
+    // MIS must not be noisier than the worse single strategy (same spp).
+    EXPECT_LE(region_stats(mis, "R", 0, 0, 16, 16).stderr_, 1.05 * region_stats(light, "R", 0, 0, 16, 16).stderr_ + 1e-6);
+}
+
+TEST(Mis, DeltaSunIsLitInEveryMode) {
+    TestScene ts;
+    ts.add(make_ground(0.0f, 50.0f), lambert(vec3(0.5f)));
+    ASSERT_TRUE(ts.commit());
+    ts.scene.lights.push_back(std::make_shared<SunLight>(vec3(0, 1, 0), 0.0f, vec3(2.0f)));
+    look(ts.scene.camera, vec3(0, 2, 0), vec3(0), vec3(0, 0, -1), 30.0f);
+    for (Sampling m : {Sampling::Bsdf, Sampling::Light, Sampling::Mis}) {
+        RenderSettings s = box_settings(8, 8, 4);
+        s.sampling = m;
+        const FrameImage img = ts.render(s);
+        EXPECT_NEAR(region_stats(img, "R", 0, 0, 8, 8).mean, 0.5 / 3.14159265358979 * 2.0, 1e-4);
+    }
+}
+
+}  // namespace md3r::test
