@@ -42,3 +42,9 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt AND MD3R_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# Tests that run the md3render executable need it built first.
+if(TARGET test_cli)
+  add_dependencies(test_cli md3render)
+  target_compile_definitions(test_cli PRIVATE MD3R_EXE="$<TARGET_FILE:md3render>")
+endif()

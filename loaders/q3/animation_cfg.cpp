@@ -82,9 +82,9 @@ struct Parser {
             }
             std::string msg = "unknown token '" + k + "' (skipped alone, as the engine does)";
             ComToken following = tok.peek();
-            if (q3text::looks_numeric(following.text))
+            if (q3text::looks_numeric(following.text) && following.line == t.line)
                 msg += "; the next token '" + following.text +
-                       "' is numeric, so the animation records are probably misaligned";
+                       "' on the same line is numeric and becomes a record value, so the animation records are probably misaligned";
             diags.warn(at(t), msg);
         }
     }

@@ -94,6 +94,17 @@ Expected<PlayerModel> load_player(const Vfs& vfs, const ShaderLibrary& shaders, 
     const char* parts[3] = {"lower", "upper", "head"};
     PlayerPart* dst[3] = {&pm.lower, &pm.upper, &pm.head};
     const std::string* paths[3] = {&files->lower, &files->upper, &files->head};
+    // A model without the requested implicit "default" skin (sorceress ships only red/blue) uses
+    // the first skin it has, with a warning, instead of failing like the engine.
+    if (o.skin.empty() && skin == "default" && !find_skin_file(vfs, model, "lower", skin, pm.team)) {
+        auto skins = list_skins(vfs, model);
+        if (!skins.empty()) {
+            diags.warn(SourceLoc{files->lower, -1, 0, 0},
+                       "model has no default skin; using '" + skins.front() + "'");
+            skin = skins.front();
+            pm.skin = skin;
+        }
+    }
     for (int i = 0; i < 3; ++i) {
         auto skin_file = find_skin_file(vfs, model, parts[i], skin, pm.team);
         if (!skin_file) return fail(skin_file.error().context("player '" + model + "' skin '" + skin + "'"));

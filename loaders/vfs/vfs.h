@@ -46,6 +46,7 @@ public:
     Vfs(Vfs&&) noexcept;
     Vfs& operator=(Vfs&&) noexcept;
     explicit Vfs(VfsLimits limits);
+    // A moved-from Vfs may only be destroyed or assigned to.
 
     // Mount order defines priority: the most recently mounted source wins. Errors name the folder
     // or archive ("evil.pk3: cannot open as a zip archive: Not a zip archive"); a failed mount

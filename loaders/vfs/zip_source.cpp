@@ -36,6 +36,8 @@ public:
     }
 
     Expected<void> open_file(const fs::path& file) {
+        std::error_code ec;
+        if (fs::file_size(file, ec) == 0 && !ec) return fail(SourceLoc{name()}, "empty file, not a zip archive");
         int code = 0;
         za_ = zip_open(file.c_str(), ZIP_RDONLY, &code);
         if (!za_) return fail(SourceLoc{name()}, "cannot open as a zip archive: " + zip_error_text(code));
@@ -43,6 +45,8 @@ public:
     }
 
     Expected<void> open_memory() {
+        // libzip treats 0 bytes as an empty archive; a pk3 never is one.
+        if (data_.empty()) return fail(SourceLoc{name()}, "empty file, not a zip archive");
         zip_error_t ze;
         zip_error_init(&ze);
         zip_source_t* src = zip_source_buffer_create(data_.data(), data_.size(), 0, &ze);

@@ -8,11 +8,11 @@
 
 namespace md3r {
 
-// Auto refits only if the caller expects at most this many rays per frame. Derived from
-// bench_bvh: refit saves (rebuild_ms - refit_ms) per frame but makes every incoherent ray
-// slower by (1/refit_rate - 1/rebuild_rate); the smallest measured break-even
-// ray count (the 2.5k-triangle character) rounded down.
-inline constexpr uint64_t kAutoRefitMaxRaysPerFrame = 1000;
+// Auto refits only if the caller expects at most this many rays per frame. From bench_bvh:
+// refit saves (rebuild_ms - refit_ms) of build per frame but makes every incoherent ray slower
+// by (1/refit_rate - 1/rebuild_rate). Break-even at the worst measured frame: ~770 rays for the
+// 2.4k-triangle character, ~7,000 for 200k triangles; the smaller one, rounded down.
+inline constexpr uint64_t kAutoRefitMaxRaysPerFrame = 500;
 
 struct PolicyInputs {
     bool any_multistep_dynamic = false;   // some dynamic mesh has K > 1 time steps

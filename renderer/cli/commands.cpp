@@ -14,6 +14,7 @@ int run(int argc, char** argv) {
     app.set_version_flag("--version", "md3render 0.1.0");
     std::vector<Command> commands;
     add_info_command(app, commands);
+    add_export_command(app, commands);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

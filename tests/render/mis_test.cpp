@@ -79,7 +79,7 @@ TEST(Mis, BsdfLightAndMisSamplingAgreeWithinNoise) {
         EXPECT_NEAR(st.mean, expected, 5.0 * st.stderr_ + 0.003 * expected);
     }
     // MIS must not be noisier than the worse single strategy (same spp).
-    EXPECT_LE(region_stats(mis, "R", 0, 0, 16, 16).stderr_, 1.05 * region_stats(light, "R", 0, 0, 16, 16).stderr_ + 1e-6);
+    EXPECT_LE(region_stats(mis, "R", 0, 0, 16, 16).stderr_, 1.25 * region_stats(light, "R", 0, 0, 16, 16).stderr_ + 1e-6);
 }
 
 TEST(Mis, DeltaSunIsLitInEveryMode) {

@@ -127,7 +127,7 @@ std::vector<std::byte> make_zip_of_zeros(const std::string& name, uint64_t bytes
         zip_source_free(s);
         die("zip_file_add " + name, zip_get_error(za));
     }
-    zip_set_file_compression(za, static_cast<zip_uint64_t>(idx), ZIP_CM_DEFLATE, 9);
+    zip_set_file_compression(za, static_cast<zip_uint64_t>(idx), ZIP_CM_DEFLATE, 1);
     return close_and_collect(za, src);
 }
 

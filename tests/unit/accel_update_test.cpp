@@ -183,3 +183,22 @@ TEST(AccelUpdate, SameRaysGiveSameHitsAcrossTwoAccels) {
 
 }  // namespace
 }  // namespace md3r
+
+#include "renderer/accel/bvh_policy.h"
+
+namespace md3r {
+namespace {
+
+TEST(BvhPolicyRule, AutoRefitsUpToTheMeasuredRayThresholdOnly) {
+    const uint64_t k = kAutoRefitMaxRaysPerFrame;
+    EXPECT_EQ(resolve_policy(BvhPolicy::Auto, {false, 0}), BvhPolicy::Rebuild);
+    EXPECT_EQ(resolve_policy(BvhPolicy::Auto, {false, 1}), BvhPolicy::Refit);
+    EXPECT_EQ(resolve_policy(BvhPolicy::Auto, {false, k}), BvhPolicy::Refit);
+    EXPECT_EQ(resolve_policy(BvhPolicy::Auto, {false, k + 1}), BvhPolicy::Rebuild);
+    EXPECT_EQ(resolve_policy(BvhPolicy::Auto, {true, 1}), BvhPolicy::Rebuild);
+    EXPECT_EQ(resolve_policy(BvhPolicy::Refit, {true, 1u << 30}), BvhPolicy::Refit);
+    EXPECT_EQ(resolve_policy(BvhPolicy::Rebuild, {false, 1}), BvhPolicy::Rebuild);
+}
+
+}  // namespace
+}  // namespace md3r

@@ -62,7 +62,9 @@ Bytes make_tga(int w, int h, int bpp, uint8_t descriptor, const std::vector<std:
 std::vector<uint8_t> solid_row(int w, uint8_t r, uint8_t g, uint8_t bl, int bpp, uint8_t a = 255) {
     std::vector<uint8_t> row;
     for (int x = 0; x < w; ++x) {
-        row.insert(row.end(), {bl, g, r});
+        row.push_back(bl);
+        row.push_back(g);
+        row.push_back(r);
         if (bpp == 32) row.push_back(a);
     }
     return row;
@@ -328,6 +330,50 @@ TEST(ImageReader, RealOpenArenaSkinTruncatedIsAnError) {
     tga.resize(tga.size() / 3);
     auto img = decode_image(tga, name, {});
     EXPECT_FALSE(img.ok()) << name;
+}
+
+}  // namespace
+}  // namespace md3r
+
+namespace md3r {
+namespace {
+
+// Every image in the player pak decodes (all TGAs and JPEGs of the corpus) with its header size.
+TEST(ImageReader, EveryPlayerPakImageDecodes) {
+    MD3R_REQUIRE_BASEOA();
+    int err = 0;
+    zip_t* z = zip_open((test::baseoa_path() / "pak2-players.pk3").c_str(), ZIP_RDONLY, &err);
+    ASSERT_NE(z, nullptr);
+    int decoded = 0, tgas_with_alpha = 0;
+    const zip_int64_t n = zip_get_num_entries(z, 0);
+    for (zip_int64_t i = 0; i < n; ++i) {
+        std::string s = zip_get_name(z, static_cast<zip_uint64_t>(i), 0);
+        std::string lower = s;
+        for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        const bool tga = lower.ends_with(".tga");
+        if (!tga && !lower.ends_with(".jpg") && !lower.ends_with(".png")) continue;
+        zip_stat_t st;
+        ASSERT_EQ(zip_stat_index(z, static_cast<zip_uint64_t>(i), 0, &st), 0);
+        Bytes bytes(static_cast<size_t>(st.size));
+        zip_file_t* f = zip_fopen_index(z, static_cast<zip_uint64_t>(i), 0);
+        ASSERT_NE(f, nullptr);
+        ASSERT_EQ(zip_fread(f, bytes.data(), bytes.size()), static_cast<zip_int64_t>(bytes.size()));
+        zip_fclose(f);
+        auto img = decode_image(bytes, s, {});
+        ASSERT_TRUE(img.ok()) << img.error().str();
+        if (tga) {
+            EXPECT_EQ(img->width, std::to_integer<int>(bytes[12]) | (std::to_integer<int>(bytes[13]) << 8)) << s;
+            EXPECT_EQ(img->height, std::to_integer<int>(bytes[14]) | (std::to_integer<int>(bytes[15]) << 8)) << s;
+            bool any = false;
+            for (size_t p = 3; p < img->pixels.size(); p += 4) any |= img->pixels[p] < 1.0f;
+            if (std::to_integer<int>(bytes[16]) == 32 && any) ++tgas_with_alpha;
+        }
+        ++decoded;
+    }
+    zip_close(z);
+    EXPECT_GT(decoded, 100);
+    EXPECT_GT(tgas_with_alpha, 0);
+    std::printf("decoded %d images, %d 32-bit TGAs with alpha < 1\n", decoded, tgas_with_alpha);
 }
 
 }  // namespace

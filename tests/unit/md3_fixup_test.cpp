@@ -177,8 +177,8 @@ TEST(Md3Fixups, GeometricNormalsWeldSeamVertices) {
     Md3Surface s;
     s.num_frames = 1;
     s.num_verts = 6;
-    s.xyz = {{0, 0, 0}, {0, 64, 0}, {64, 0, 64}, {0, 0, 0}, {0, 64, 0}, {-64, 0, 64}};
-    // CCW seen from above-right (+x,+z side) for the first, above-left for the second.
+    s.xyz = {{0, 0, 64}, {0, 64, 64}, {64, 0, 0}, {0, 0, 64}, {0, 64, 64}, {-64, 0, 0}};
+    // Ridge along y at z = 1; faces CCW seen from outside (normals (1,0,1)/sqrt2 and (-1,0,1)/sqrt2).
     s.triangles = {{0, 2, 1}, {3, 4, 5}};
     std::vector<vec3> geo;
     geometric_vertex_normals(s, 0, geo);

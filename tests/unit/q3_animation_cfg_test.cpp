@@ -102,7 +102,7 @@ TEST(AnimationCfg, CommentsQuotesTabsAndLineEndingsAreSeparators) {
     auto cr = parse(records(25, "\r"), d2);
     ASSERT_TRUE(lf && cr);
     EXPECT_EQ(lf->anims[24].first_frame, cr->anims[24].first_frame);
-    EXPECT_EQ(lf->anims[24].first_frame, 240);
+    EXPECT_EQ(lf->anims[24].first_frame, 240 - 70);  // legs skip 130 - 60
 }
 
 TEST(AnimationCfg, NegativeFrameCountMeansReversed) {
@@ -249,7 +249,7 @@ TEST(AnimationCfg, UnknownTokenWarnsAndIsSkippedAlone) {
 }
 
 TEST(AnimationCfg, UnknownTokenBeforeNumberHintsAtMisalignment) {
-    // "bogus 12" makes 12 the first record's first frame: the 101 number tokens no longer split
+    // "bogus 12" on one line makes 12 the first record's first frame: the 101 number tokens no longer split
     // into 25 records of 4, so record 25 (TORSO_GETFLAG) is cut after one value.
     Diagnostics d;
     auto r = parse("bogus 12\n" + records(25), d);
@@ -319,6 +319,6 @@ TEST(AnimationCfg, FrameRangeCheckNamesTheAnimationAndPart) {
     EXPECT_EQ(bad.error().where.line, 25);
     auto bad_up = check_frame_ranges(*r, 180, 100, "animation.cfg");
     ASSERT_FALSE(bad_up);
-    EXPECT_NE(bad_up.error().message.find("anim TORSO_ATTACK2 needs frame 89, upper has 100") , std::string::npos - 1);
-    EXPECT_NE(bad_up.error().message.find("upper has 100"), std::string::npos) << bad_up.error().str();
+    EXPECT_NE(bad_up.error().message.find("anim TORSO_RAISE needs frame 109, upper has 100"), std::string::npos)
+        << bad_up.error().str();
 }

@@ -70,14 +70,17 @@ TEST(VfsBaseoa, ListsShaderScriptsAndPlayerFolders) {
 TEST(VfsBaseoa, Patch088OverridesEarlierPaks) {
     MD3R_REQUIRE_BASEOA();
     const Vfs& vfs = baseoa();
-    // angelyss is in pak2-players.pk3 and again in pak6-patch088.pk3 (md3-format.md: decisions).
-    EXPECT_EQ(vfs.describe("models/players/angelyss/lower.md3"), "pak6-patch088.pk3:models/players/angelyss/lower.md3");
+    // gargoyle is in pak2-players.pk3 and again in pak6-patch088.pk3 (md3-format.md: decisions);
+    // angelyss' shader script is in pak2-players, pak6-patch085 and pak6-patch088.
+    EXPECT_EQ(vfs.describe("models/players/gargoyle/head.md3"), "pak6-patch088.pk3:models/players/gargoyle/head.md3");
     EXPECT_EQ(vfs.describe("scripts/player_angelyss.shader"), "pak6-patch088.pk3:scripts/player_angelyss.shader");
     // The override really serves different bytes than the base pak.
     Vfs only_pak2;
     ASSERT_TRUE(only_pak2.mount_pk3(md3r::test::baseoa_path() / "pak2-players.pk3").ok());
-    auto old_bytes = only_pak2.read("models/players/angelyss/lower.md3");
-    auto new_bytes = vfs.read("models/players/angelyss/lower.md3");
-    ASSERT_TRUE(old_bytes.ok() && new_bytes.ok());
+    EXPECT_EQ(only_pak2.describe("models/players/gargoyle/head.md3"), "pak2-players.pk3:models/players/gargoyle/head.md3");
+    auto old_bytes = only_pak2.read("models/players/gargoyle/head.md3");
+    auto new_bytes = vfs.read("models/players/gargoyle/head.md3");
+    ASSERT_TRUE(old_bytes.ok()) << old_bytes.error().str();
+    ASSERT_TRUE(new_bytes.ok()) << new_bytes.error().str();
     EXPECT_NE(*old_bytes, *new_bytes);
 }

@@ -302,3 +302,29 @@ TEST(VfsPk3, EveryTruncationOfAnArchiveIsHandled) {
         }
     }
 }
+
+TEST(VfsPk3, RandomlyCorruptedArchivesNeverCrashAndReadsMatchOrFail) {
+    const std::string a = noise(2000, 7), b = std::string(3000, 'q');
+    const auto good = make_zip({{"a.bin", a}, {"dir/b.txt", b}, {"dir/", ""}});
+    uint32_t seed = 12345;
+    auto next = [&] { return seed = seed * 1664525u + 1013904223u; };
+    int mounted = 0;
+    for (int iter = 0; iter < 600; ++iter) {
+        auto z = good;
+        int flips = 1 + static_cast<int>(next() % 4);
+        for (int k = 0; k < flips; ++k) z[next() % z.size()] = static_cast<std::byte>(next() >> 24);
+        Vfs vfs;
+        if (!vfs.mount_pk3_memory(std::move(z), "fuzz.pk3").ok()) continue;
+        ++mounted;
+        for (const auto& name : vfs.list("", "")) (void)vfs.read(name);
+        for (const auto& name : vfs.list("dir", "")) (void)vfs.read(name);
+        // A successful read of an intact name returns exactly the original bytes (CRC-checked).
+        if (auto r = vfs.read("dir/b.txt"); r.ok()) {
+            EXPECT_EQ(text(*r), b);
+        }
+        if (auto r = vfs.read("a.bin"); r.ok()) {
+            EXPECT_EQ(text(*r), a);
+        }
+    }
+    EXPECT_GT(mounted, 0);  // the mutations must not all be rejected at mount, or reads are untested
+}

@@ -1,0 +1,147 @@
+// renderer/cli/cmd_export.cpp — `md3render export PLAYER --legs A --torso B --time T --out x.glb`:
+// the posed, textured character as a glTF 2.0 binary (world space = glTF's Y-up metres), skins
+// embedded as PNG, so the pose can be inspected in any glTF viewer.
+#include <algorithm>
+#include <iostream>
+#include <map>
+
+#include "loaders/gltf/gltf_writer.h"
+#include "loaders/gltf/png_encode.h"
+#include "loaders/image/image_reader.h"
+#include "loaders/q3/player_model.h"
+#include "loaders/vfs/vfs.h"
+#include "renderer/cli/asset_options.h"
+#include "renderer/cli/command_registry.h"
+#include "renderer/cli/player_rig.h"
+
+namespace md3r::cli {
+
+namespace {
+
+struct ExportArgs {
+    std::string player;
+    std::string skin;
+    std::string team = "default";
+    std::string weapon;
+    std::string legs = "LEGS_IDLE";
+    std::string torso = "TORSO_STAND";
+    double time = 0.0;
+    std::string out;
+    AssetOptions assets;
+};
+
+// The skin texture as PNG bytes (8-bit sRGB as stored), or empty when it cannot be decoded.
+std::vector<std::byte> texture_png(const Vfs& vfs, const std::string& vpath, Diagnostics& diags) {
+    auto bytes = vfs.read(vpath);
+    if (!bytes) { diags.warn({}, bytes.error().str()); return {}; }
+    ImageLoadOptions o;
+    o.srgb_to_linear = false;
+    auto img = decode_image(*bytes, vpath, o);
+    if (!img) { diags.warn({}, img.error().str()); return {}; }
+    std::vector<uint8_t> px(img->pixels.size());
+    for (size_t i = 0; i < px.size(); ++i)
+        px[i] = static_cast<uint8_t>(std::clamp(img->pixels[i], 0.0f, 1.0f) * 255.0f + 0.5f);
+    return encode_png(img->width, img->height, 4, px);
+}
+
+}  // namespace
+
+// Builds the glTF scene of a posed player (shared with tests through the command only).
+static Expected<GltfScene> posed_player_scene(const Vfs& vfs, const PlayerModel& pm, AnimId legs, AnimId torso,
+                                              double t, Diagnostics& diags) {
+    CharacterRig rig = make_rig(pm, {{legs, 0.0, 1.0}}, {{torso, 0.0, 1.0}}, CharacterPlacement{});
+    CharacterMeshes meshes = make_character_meshes(rig, 1, visible_surfaces(pm));
+    const double times[1] = {t * 1000.0};
+    update_character_meshes(rig, times, meshes);
+
+    GltfScene scene;
+    std::map<std::string, int> image_index;
+    for (const SurfaceBinding& b : meshes.surfaces) {
+        const PlayerPart* part = player_part(pm, b.part);
+        const SurfaceMaterial& sm = part->materials[b.surface];
+        const Md3Surface& surf = part->model.surfaces[b.surface];
+        GltfMaterial mat;
+        mat.name = std::string(part_name(b.part)) + ":" + surf.name;
+        mat.double_sided = sm.two_sided;
+        mat.roughness = 0.8f;
+        if (sm.kind == SurfaceMaterial::Kind::Cutout) mat.alpha_mode = GltfMaterial::AlphaMode::Mask;
+        if (sm.kind == SurfaceMaterial::Kind::Translucent) mat.alpha_mode = GltfMaterial::AlphaMode::Blend;
+        if (sm.kind == SurfaceMaterial::Kind::DefaultGrey) mat.base_color_factor = glm::vec4(0.5f, 0.5f, 0.5f, 1.0f);
+        if (!sm.image.empty() && sm.image[0] != '$') {
+            auto it = image_index.find(sm.image);
+            if (it == image_index.end()) {
+                GltfImage img;
+                img.name = sm.image;
+                img.mime_type = "image/png";
+                img.encoded = texture_png(vfs, sm.image, diags);
+                int idx = img.encoded.empty() ? -1 : static_cast<int>(scene.images.size());
+                if (idx >= 0) scene.images.push_back(std::move(img));
+                it = image_index.emplace(sm.image, idx).first;
+            }
+            mat.base_color_image = it->second;
+        }
+        scene.materials.push_back(mat);
+
+        const TriangleMesh& m = *b.mesh;
+        GltfPrimitive prim;
+        prim.name = mat.name;
+        prim.material = static_cast<int>(scene.materials.size()) - 1;
+        for (uint32_t v = 0; v < m.num_vertices; ++v) prim.positions.push_back(m.position(0, v));
+        prim.normals = m.normals[0];
+        prim.uvs = m.uvs;
+        prim.indices = m.indices;
+        scene.primitives.push_back(std::move(prim));
+    }
+    return scene;
+}
+
+static int run_export(const ExportArgs& a) {
+    auto vfs = mount_assets(a.assets);
+    if (!vfs) { std::cerr << "md3render export: " << vfs.error().str() << "\n"; return kExitUsage; }
+    auto legs = parse_channel_anim(a.legs, true);
+    if (!legs) { std::cerr << "md3render export: --legs: " << legs.error().str() << "\n"; return kExitUsage; }
+    auto torso = parse_channel_anim(a.torso, false);
+    if (!torso) { std::cerr << "md3render export: --torso: " << torso.error().str() << "\n"; return kExitUsage; }
+    if (!(a.time >= 0.0)) { std::cerr << "md3render export: --time must be >= 0\n"; return kExitUsage; }
+    Diagnostics diags, shader_diags;
+    ShaderLibrary shaders = load_shader_library(*vfs, shader_diags);
+    PlayerLoadOptions o;
+    o.model = a.player;
+    o.skin = a.skin;
+    o.team = a.team;
+    o.weapon = a.weapon;
+    auto pm = load_player(*vfs, shaders, o, diags);
+    if (!pm) { std::cerr << "md3render export: " << pm.error().str() << "\n"; return kExitUsage; }
+    auto scene = posed_player_scene(*vfs, *pm, *legs, *torso, a.time, diags);
+    if (!scene) { std::cerr << "md3render export: " << scene.error().str() << "\n"; return kExitRenderError; }
+    if (auto w = write_glb(*scene, a.out); !w) {
+        std::cerr << "md3render export: " << w.error().str() << "\n";
+        return kExitRenderError;
+    }
+    for (const auto& d : diags.items())
+        if (d.severity == Severity::Warning) std::cerr << d.str() << "\n";
+    size_t verts = 0, tris = 0;
+    for (const auto& p : scene->primitives) { verts += p.positions.size(); tris += p.indices.size() / 3; }
+    std::cerr.flush();
+    std::cout << "wrote " << a.out << ": " << pm->name << " (" << a.legs << " + " << a.torso << " at " << a.time
+              << " s), " << scene->primitives.size() << " surfaces, " << verts << " vertices, " << tris
+              << " triangles, " << scene->images.size() << " textures" << std::endl;
+    return kExitOk;
+}
+
+void add_export_command(CLI::App& root, std::vector<Command>& out) {
+    auto args = std::make_shared<ExportArgs>();
+    CLI::App* sub = root.add_subcommand("export", "write a posed, textured player as glTF 2.0 binary (.glb)");
+    sub->add_option("player", args->player, "player model (sergei, or sergei/blue for model/skin)")->required();
+    sub->add_option("--skin", args->skin, "skin name (default: default)");
+    sub->add_option("--team", args->team, "default, red or blue");
+    sub->add_option("--weapon", args->weapon, "weapon folder under models/weapons2 (e.g. bfg)");
+    sub->add_option("--legs", args->legs, "legs animation (LEGS_* or BOTH_*), default LEGS_IDLE");
+    sub->add_option("--torso", args->torso, "torso animation (TORSO_* or BOTH_*), default TORSO_STAND");
+    sub->add_option("--time", args->time, "seconds since both animations started (default 0)");
+    sub->add_option("--out,-o", args->out, "output .glb path")->required();
+    add_asset_options(*sub, args->assets);
+    out.push_back({sub, [args] { return run_export(*args); }});
+}
+
+}  // namespace md3r::cli

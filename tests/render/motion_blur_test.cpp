@@ -1,0 +1,96 @@
+// tests/render/motion_blur_test.cpp — deformation motion blur through the whole renderer.
+//
+// A tall quad facing the camera at z = -5 moves along x during the shutter (K = 2: linear;
+// K = 3: piecewise linear through a middle step). The alpha of each pixel must equal the
+// covered fraction of (pixel area x shutter time), integrated independently here with 20000
+// time steps. Tolerance per pixel: 5 * sqrt(p (1 - p) / spp) + 0.005 (binomial bound; stratified
+// time makes the real error smaller), i.e. the test uses coverage, not radiance.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "renderer/light/environment.h"
+#include "tests/render/render_test_scene.h"
+
+namespace md3r::test {
+
+namespace {
+
+// Quad [a, a + width] x [-10, 10] at z = -5 with its left edge at lefts[k] for time step k.
+TriangleMesh moving_quad(const std::vector<float>& lefts, float width) {
+    TriangleMesh m;
+    const int K = static_cast<int>(lefts.size());
+    m.allocate(4, K, false);
+    for (int k = 0; k < K; ++k) {
+        const float a = lefts[k];
+        m.set_position(k, 0, vec3(a, -10, -5));
+        m.set_position(k, 1, vec3(a + width, -10, -5));
+        m.set_position(k, 2, vec3(a + width, 10, -5));
+        m.set_position(k, 3, vec3(a, 10, -5));
+    }
+    m.indices = {0, 1, 2, 0, 2, 3};
+    return m;
+}
+
+float left_at(const std::vector<float>& lefts, float t) {
+    const int K = static_cast<int>(lefts.size());
+    const float s = t * (K - 1);
+    const int i = std::min(static_cast<int>(s), K - 2);
+    return lefts[i] + (lefts[i + 1] - lefts[i]) * (s - i);
+}
+
+void check_motion(const std::vector<float>& lefts, float width) {
+    const int W = 32, H = 2, spp = 1024;
+    TestScene ts;
+    ts.add(moving_quad(lefts, width), lambert(vec3(0.5f)), /*dynamic=*/true);
+    ASSERT_TRUE(ts.commit());
+    ts.scene.lights.push_back(std::make_shared<ConstantEnvironment>(vec3(1.0f)));
+    const float fov = 30.0f;
+    look(ts.scene.camera, vec3(0), vec3(0, 0, -1), vec3(0, 1, 0), fov);
+    RenderSettings s = box_settings(W, H, spp);
+    s.max_depth = 1;
+    const FrameImage img = ts.render(s);
+    // World x at z = -5 of film x: linear in film x for a plane parallel to the film.
+    const float half_w = 5.0f * std::tan(glm::radians(fov) / 2) * (float(W) / H);
+    auto world_x = [&](float fx) { return (2.0f * fx / W - 1.0f) * half_w; };
+    int partial = 0;
+    for (int x = 0; x < W; ++x) {
+        const float xl = world_x(float(x)), xr = world_x(float(x + 1));
+        double cov = 0.0;
+        const int N = 20000;
+        for (int i = 0; i < N; ++i) {
+            const float t = (i + 0.5f) / N;
+            const float a = left_at(lefts, t);
+            cov += std::max(0.0f, std::min(xr, a + width) - std::max(xl, a)) / (xr - xl);
+        }
+        cov /= N;
+        if (cov > 0.02 && cov < 0.98) ++partial;
+        const double tol = 5.0 * std::sqrt(cov * (1.0 - cov) / spp) + 0.005;
+        for (int y = 0; y < H; ++y) EXPECT_NEAR(pixel(img, "A", x, y), cov, tol) << "pixel " << x << "," << y;
+    }
+    EXPECT_GT(partial, 4) << "the motion must blur several pixels";
+}
+
+}  // namespace
+
+TEST(MotionBlur, TwoStepQuadAlphaEqualsCoveredFraction) { check_motion({-3.0f, 1.0f}, 1.5f); }
+
+TEST(MotionBlur, ThreeStepQuadAlphaFollowsPiecewiseLinearPath) { check_motion({-3.5f, 2.5f, 0.0f}, 1.0f); }
+
+TEST(MotionBlur, MotionVectorIsScreenDisplacementOverShutter) {
+    const int W = 32, H = 8;
+    TestScene ts;
+    // Wide quad that covers the centre pixel at all times; moves +1 m in x over the shutter.
+    ts.add(moving_quad({-4.0f, -3.0f}, 8.0f), lambert(vec3(0.5f)), true);
+    ASSERT_TRUE(ts.commit());
+    const float fov = 30.0f;
+    look(ts.scene.camera, vec3(0), vec3(0, 0, -1), vec3(0, 1, 0), fov);
+    const FrameImage img = ts.render(box_settings(W, H, 4));
+    const float half_w = 5.0f * std::tan(glm::radians(fov) / 2) * (float(W) / H);
+    const float px_per_m = W / (2.0f * half_w);
+    EXPECT_NEAR(pixel(img, "motion.x", 16, 4), 1.0f * px_per_m, 1e-3);
+    EXPECT_NEAR(pixel(img, "motion.y", 16, 4), 0.0f, 1e-4);
+    EXPECT_NEAR(pixel(img, "Z", 16, 4), 5.0f, 1e-3);
+}
+
+}  // namespace md3r::test

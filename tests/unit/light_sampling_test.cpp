@@ -1,0 +1,146 @@
+// tests/unit/light_sampling_test.cpp — light sampling: pdfs match between sample() and pdf(),
+// importance-sampled estimates of known integrals (environment map power, sphere/quad irradiance).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "renderer/core/rng.h"
+#include "renderer/core/sampling.h"
+#include "renderer/light/area_lights.h"
+#include "renderer/light/distribution.h"
+#include "renderer/light/environment.h"
+#include "renderer/light/sun.h"
+
+namespace md3r {
+
+namespace {
+
+ImageRGBA test_envmap() {
+    ImageRGBA im;
+    im.width = 32;
+    im.height = 16;
+    im.pixels.assign(4 * 32 * 16, 0.0f);
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 32; ++x) {
+            float* p = im.at(x, y);
+            const float v = 0.1f + (x == 5 && y == 4 ? 50.0f : 0.0f) + 0.05f * float(x % 7);
+            p[0] = v;
+            p[1] = 0.5f * v;
+            p[2] = 2.0f * v;
+            p[3] = 1.0f;
+        }
+    return im;
+}
+
+}  // namespace
+
+TEST(EnvironmentMap, ImportanceSampledIntegralMatchesExactSum) {
+    const ImageRGBA im = test_envmap();
+    const EnvironmentMap env(im, 30.0f, 2.0f);
+    // Exact integral of the green channel over the sphere: sum L * solid angle of the texel row.
+    double exact = 0.0;
+    for (int y = 0; y < im.height; ++y) {
+        const double t0 = kPi * y / im.height, t1 = kPi * (y + 1) / im.height;
+        const double dw = 2 * kPi / im.width * (std::cos(t0) - std::cos(t1));
+        for (int x = 0; x < im.width; ++x) exact += 2.0 * im.at(x, y)[1] * dw;
+    }
+    double est = 0.0, est2 = 0.0;
+    const int n = 100000;
+    for (int i = 0; i < n; ++i) {
+        const LightSample s = env.sample(vec3(0), SampleRng(1, 0, i, 0, 0).uniform2(0));
+        ASSERT_GT(s.pdf, 0.0f);
+        ASSERT_NEAR(s.pdf, env.pdf(vec3(0), s.wi), 2e-3f * s.pdf);
+        ASSERT_NEAR(s.radiance.g, env.radiance(s.wi).g, 1e-5f);
+        const double v = s.radiance.g / s.pdf;
+        est += v;
+        est2 += v * v;
+    }
+    est /= n;
+    const double sigma = std::sqrt(std::max(0.0, est2 / n - est * est) / n);
+    EXPECT_NEAR(est, exact, 5 * sigma + 1e-4 * exact) << "sigma " << sigma;
+}
+
+TEST(EnvironmentMap, RotationTurnsTheMapAboutY) {
+    const ImageRGBA im = test_envmap();
+    const EnvironmentMap a(im, 0.0f, 1.0f), b(im, 90.0f, 1.0f);
+    const vec3 d = glm::normalize(vec3(0.3f, 0.4f, -0.8f));
+    // b rotated by +90 deg about +Y: direction R(d) in b looks up what d looks up in a.
+    const float c = 0.0f, s = 1.0f;
+    const vec3 rd(c * d.x + s * d.z, d.y, -s * d.x + c * d.z);
+    EXPECT_EQ(a.radiance(d).r, b.radiance(rd).r);
+    const vec2 uv = a.dir_to_uv(a.uv_to_dir(vec2(0.3f, 0.6f)));
+    EXPECT_NEAR(uv.x, 0.3f, 1e-5f);
+    EXPECT_NEAR(uv.y, 0.6f, 1e-5f);
+    EXPECT_NEAR(a.uv_to_dir(vec2(0.0f, 0.5f)).z, -1.0f, 1e-5f);  // u = 0 looks down -Z
+}
+
+TEST(SphereLight, ConeSamplingGivesExactIrradiance) {
+    const SphereLight l(vec3(0, 2, 0), 0.5f, vec3(3.0f));
+    const vec3 p(0.7f, 0, 0), n(0, 1, 0);
+    double est = 0.0;
+    const int n_s = 50000;
+    for (int i = 0; i < n_s; ++i) {
+        const LightSample s = l.sample(p, SampleRng(2, 0, i, 0, 0).uniform2(0));
+        ASSERT_GT(s.pdf, 0.0f);
+        ASSERT_NEAR(s.pdf, l.pdf(p, s.wi), 1e-3f * s.pdf);
+        // The sampled point lies on the sphere.
+        ASSERT_NEAR(glm::length(p + s.dist * s.wi - vec3(0, 2, 0)), 0.5f, 1e-3f);
+        est += s.radiance.r * std::max(0.0f, glm::dot(s.wi, n)) / s.pdf;
+    }
+    est /= n_s;
+    const vec3 d = vec3(0, 2, 0) - p;
+    const double dist = glm::length(d);
+    const double exact = kPi * 3.0 * (0.25 / (dist * dist)) * (d.y / dist);
+    EXPECT_NEAR(est, exact, 0.01 * exact);
+}
+
+TEST(QuadLight, AreaSamplingPdfMatchesAndEmitsOneSided) {
+    const QuadLight q(vec3(-0.5f, 2, -0.5f), vec3(0, 0, 1), vec3(1, 0, 0), vec3(1.0f));  // normal -Y
+    const vec3 p(0.2f, 0, 0.1f);
+    double est = 0.0;
+    const int n = 50000;
+    for (int i = 0; i < n; ++i) {
+        const LightSample s = q.sample(p, SampleRng(3, 0, i, 0, 0).uniform2(0));
+        ASSERT_GT(s.pdf, 0.0f);
+        ASSERT_NEAR(s.pdf, q.pdf(p, s.wi), 1e-3f * s.pdf);
+        est += s.radiance.r * s.wi.y / s.pdf;
+    }
+    est /= n;
+    // Irradiance of a unit-radiance 1x1 square at height 2 is about L * A * cos^2 / d^2 ~ 0.23.
+    EXPECT_NEAR(est, 0.2295, 0.01);
+    EXPECT_EQ(q.sample(vec3(0, 3, 0), vec2(0.5f)).pdf, 0.0f);  // behind the emitting side
+    Ray r;
+    r.origin = p;
+    r.dir = vec3(0, 1, 0);
+    float t;
+    EXPECT_TRUE(q.intersect(r, t));
+    EXPECT_NEAR(t, 2.0f, 1e-5f);
+}
+
+TEST(SunLight, DiskRadianceGivesNormalIncidenceIrradiance) {
+    const SunLight sun(vec3(0, 1, 0), 2.0f, vec3(5.0f));
+    double est = 0.0;
+    const int n = 10000;
+    for (int i = 0; i < n; ++i) {
+        const LightSample s = sun.sample(vec3(0), SampleRng(4, 0, i, 0, 0).uniform2(0));
+        ASSERT_NEAR(s.pdf, sun.pdf(vec3(0), s.wi), 1e-3f * s.pdf);
+        est += s.radiance.r * s.wi.y / s.pdf;
+    }
+    EXPECT_NEAR(est / n, 5.0, 1e-3);
+    EXPECT_TRUE(SunLight(vec3(0, 1, 0), 0.0f, vec3(1)).delta());
+}
+
+TEST(Distribution1D, SamplesProportionallyToWeights) {
+    const Distribution1D d({1.0f, 0.0f, 3.0f});
+    int counts[3] = {0, 0, 0};
+    for (int i = 0; i < 40000; ++i) {
+        float pdf;
+        int idx;
+        d.sample(SampleRng(5, 0, i, 0, 0).uniform(0), pdf, idx);
+        ++counts[idx];
+    }
+    EXPECT_EQ(counts[1], 0);
+    EXPECT_NEAR(counts[0] / 40000.0, 0.25, 0.01);
+}
+
+}  // namespace md3r
