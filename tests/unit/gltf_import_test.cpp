@@ -177,7 +177,7 @@ TEST(GltfImport, RefusesAbsoluteEncodedDotDotAndSymlinkedUris) {
     write_file(root / "outside.bin", triangle_bin().bytes);
     fs::create_symlink(root / "outside.bin", root / "scene" / "link.bin");
     const std::string nodes = R"("scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}])";
-    for (const std::string uri : {(root / "outside.bin").string(), std::string("%2e%2e/outside.bin"),
+    for (const std::string& uri : {(root / "outside.bin").string(), std::string("%2e%2e/outside.bin"),
                                   std::string("sub/../../outside.bin"), std::string("link.bin"),
                                   std::string("file:///etc/passwd")}) {
         write_file(root / "scene" / "prop.gltf", triangle_gltf(nodes, uri));

@@ -31,7 +31,9 @@ struct Read {
 };
 Read read_back(const std::filesystem::path& p) {
     Read r;
-    auto in = OIIO::ImageInput::open(p.string());
+    OIIO::ImageSpec cfg;
+    cfg.attribute("oiio:UnassociatedAlpha", 1);  // the raw stored (straight) bytes, not premultiplied
+    auto in = OIIO::ImageInput::open(p.string(), &cfg);
     if (!in) {
         (void)OIIO::geterror();
         return r;
@@ -41,7 +43,6 @@ Read read_back(const std::filesystem::path& p) {
     r.h = spec.height;
     r.nch = spec.nchannels;
     r.px.resize(static_cast<size_t>(r.w) * r.h * r.nch);
-    OIIO::ImageSpec cfg;
     EXPECT_TRUE(in->read_image(0, 0, 0, r.nch, OIIO::TypeDesc::UINT8, r.px.data()));
     in->close();
     return r;
