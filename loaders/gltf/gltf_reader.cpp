@@ -345,7 +345,13 @@ Expected<GltfScene> read_gltf_impl(const fs::path& file, const GltfLimits& limit
     } else {
         json = std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
     }
-    if (auto r = prescan_gltf_json(json, glb ? 20 : 0, folder, label); !r) return fail(r.error());
+    std::string_view scan = json;
+    int64_t scan_offset = glb ? 20 : 0;
+    if (scan.substr(0, 3) == "\xEF\xBB\xBF") {  // UTF-8 byte order mark
+        scan.remove_prefix(3);
+        scan_offset += 3;
+    }
+    if (auto r = prescan_gltf_json(scan, scan_offset, folder, label); !r) return fail(r.error());
 
     SandboxFs box{folder, limits.max_file_bytes - size, {}, {}};
     tinygltf::FsCallbacks callbacks{};

@@ -108,12 +108,12 @@ Expected<ImageRGBA> decode_with(OIIO::ImageInput& in, const std::string& name, c
     const OIIO::TypeDesc::BASETYPE bt = static_cast<OIIO::TypeDesc::BASETYPE>(spec.format.basetype);
     const bool float_file = bt == OIIO::TypeDesc::HALF || bt == OIIO::TypeDesc::FLOAT ||
                             bt == OIIO::TypeDesc::DOUBLE || ext == "hdr" || ext == "exr";
-    const bool convert = opt.srgb_to_linear && !float_file;
-
-    // Alpha channel position: OIIO reports it; for 2 channels assume grey + alpha, for 4 assume RGBA.
+    // Alpha channel position: OIIO reports it. Integer files with 2 or 4 channels are grey+alpha /
+    // RGBA even when undeclared; a float file's 4th channel may be data (Z), so trust OIIO there.
     int alpha = spec.alpha_channel;
     if (alpha >= nch) alpha = -1;
-    if (alpha < 0 && (nch == 2 || nch == 4)) alpha = nch - 1;
+    if (alpha < 0 && !float_file && (nch == 2 || nch == 4)) alpha = nch - 1;
+    const bool convert = opt.srgb_to_linear && !float_file;
     const int colour_channels = (alpha >= 0) ? nch - 1 : nch;
 
     // 256-entry table for 8-bit sources keeps sRGB decoding exact and fast.

@@ -18,7 +18,9 @@ enum class NormalDecode {
 std::optional<NormalDecode> parse_normal_decode(std::string_view name);  // "seed" | "engine" | "256"
 std::string_view normal_decode_name(NormalDecode d);
 
-// The table for one decoder, built once (thread-safe static) and shared.
+// The table for one decoder, built once (thread-safe static) and shared. Seed and Div256 entries are
+// unit length; Engine entries are stored exactly as ioq3 decodes them (|n| in ~[0.9975, 1.0012]) -
+// read_md3 normalises them when it fills Md3Surface::normals.
 // code = (lat << 8) | lng; x = cos(lat) sin(lng), y = sin(lat) sin(lng), z = cos(lng).
 const vec3* normal_table(NormalDecode d);
 inline vec3 decode_normal(uint16_t code, NormalDecode d) { return normal_table(d)[code]; }

@@ -125,6 +125,18 @@ const SkinEntry* Skin::find(std::string_view surface) const {
     return nullptr;
 }
 
+void check_skin_surfaces(const Skin& skin, const std::vector<std::string>& md3_surfaces, Diagnostics& diags) {
+    for (const auto& e : skin.entries) {
+        bool found = false;
+        for (const auto& s : md3_surfaces) found = found || q3text::iequals(s, e.surface);
+        if (!found)
+            diags.info(SourceLoc::at_line(skin.name, e.line), "skin surface '" + e.surface + "' is not in the model (ignored)");
+    }
+    for (const auto& s : md3_surfaces)
+        if (!skin.find(s))
+            diags.warn(SourceLoc::at_line(skin.name, 0), "surface " + s + " has no skin entry (engine draws default grey)");
+}
+
 Expected<Skin> parse_skin(std::string_view text, std::string_view file_name, Diagnostics& diags) {
     std::string file(file_name);
     size_t nul = text.find('\0');

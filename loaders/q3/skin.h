@@ -36,6 +36,10 @@ struct Skin {
 // entries is an error: the engine returns the default skin and cgame fails the player model.
 Expected<Skin> parse_skin(std::string_view text, std::string_view file_name, Diagnostics& diags);
 
+// Skin against the MD3's (lowercased) surface names: a skin surface missing from the MD3 -> info;
+// an MD3 surface with no skin entry -> warning "surface S has no skin entry (engine draws default grey)".
+void check_skin_surfaces(const Skin& skin, const std::vector<std::string>& md3_surfaces, Diagnostics& diags);
+
 // Skin file candidates in the order CG_FindClientModelFile (lower, upper) and CG_FindClientHeadFile
 // (head) try them. team is "default" for non-team games, else "red" or "blue". team_dir is the
 // optional Team Arena team-name folder (cg_redTeamName + "/"), empty in the base game. A head

@@ -22,5 +22,6 @@ struct Command {
 
 void add_info_command(CLI::App& root, std::vector<Command>& out);
 void add_export_command(CLI::App& root, std::vector<Command>& out);
+void add_preview_command(CLI::App& root, std::vector<Command>& out);
 
 }  // namespace md3r::cli

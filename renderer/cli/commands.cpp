@@ -15,6 +15,7 @@ int run(int argc, char** argv) {
     std::vector<Command> commands;
     add_info_command(app, commands);
     add_export_command(app, commands);
+    add_preview_command(app, commands);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

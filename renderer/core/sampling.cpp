@@ -40,6 +40,13 @@ vec3 sample_uniform_cone(vec2 u, float cos_max) {
     return {r * std::cos(phi), r * std::sin(phi), z};
 }
 
+vec3 sample_uniform_cone_1mc(vec2 u, float one_minus_cos) {
+    const float omz = u.x * one_minus_cos;               // 1 - z
+    const float r = std::sqrt(std::max(0.0f, omz * (2.0f - omz)));  // sqrt(1 - z^2)
+    const float phi = 2.0f * kPi * u.y;
+    return {r * std::cos(phi), r * std::sin(phi), 1.0f - omz};
+}
+
 float uniform_cone_pdf(float cos_max) {
     const float sa = 2.0f * kPi * (1.0f - cos_max);
     return sa > 0.0f ? 1.0f / sa : 0.0f;

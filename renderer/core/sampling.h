@@ -20,6 +20,12 @@ inline float uniform_sphere_pdf() { return 1.0f / (4.0f * kPi); }
 // Uniform cone around +Z with half-angle acos(cos_max); pdf = 1 / (2 pi (1 - cos_max)).
 vec3 sample_uniform_cone(vec2 u, float cos_max);
 float uniform_cone_pdf(float cos_max);
+// The same, parameterised by 1 - cos_max (accurate for tiny cones such as the sun's disk, where
+// 1 - cos_max in float loses most digits). Compute it as 2 sin^2(half / 2) or sin^2 / (1 + cos).
+vec3 sample_uniform_cone_1mc(vec2 u, float one_minus_cos);
+inline float uniform_cone_pdf_1mc(float one_minus_cos) {
+    return one_minus_cos > 0.0f ? 1.0f / (2.0f * kPi * one_minus_cos) : 0.0f;
+}
 
 // Isotropic GGX (Trowbridge–Reitz) with alpha = roughness^2, in the local frame (n = +Z).
 float ggx_d(const vec3& h, float alpha);

@@ -21,6 +21,8 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 
 // Dimensions per path vertex: 8 + 16 * depth + {0: light pick, 1-2: light, 3-5: bsdf, 6: RR}.
 uint32_t dim_base(int depth) { return 8u + 16u * static_cast<uint32_t>(depth); }
+// Per-light NEE samples (when every light is sampled) get their own range: 2 dims per light.
+uint32_t dim_light(int depth, int light) { return 0x20000000u + 64u * static_cast<uint32_t>(depth) + 2u * static_cast<uint32_t>(light); }
 // Stochastic pass-through decisions get their own dimension range.
 uint32_t dim_pass(int depth, int pass) { return 0x40000000u + 256u * static_cast<uint32_t>(depth) + static_cast<uint32_t>(pass); }
 
@@ -244,15 +246,18 @@ FilmSample trace_camera_sample(const TraceContext& ctx, const CameraRay& cr, con
         if (depth == 0 && mat.shadow_catcher) {
             // Direct light with and without occluders; the film turns the ratio into alpha.
             out.catcher = true;
-            float prob;
-            const int li = selector.pick(rng.uniform(db), prob);
-            if (li >= 0) {
-                const LightSample ls = lights[li]->sample(sh.p, rng.uniform2(db + 1));
+            const int n_nee = selector.sample_all() ? static_cast<int>(lights.size()) : 1;
+            for (int k = 0; k < n_nee; ++k) {
+                float prob = 1.0f;
+                const int li = selector.sample_all() ? k : selector.pick(rng.uniform(db), prob);
+                if (li < 0) continue;
+                const uint32_t dl = selector.sample_all() ? dim_light(depth, k) : db + 1;
+                const LightSample ls = lights[li]->sample(sh.p, rng.uniform2(dl));
                 const float cosn = glm::dot(ls.wi, sh.n);
                 if (ls.pdf > 0.0f && cosn > 0.0f && glm::dot(ls.wi, sh.ng) > 0.0f) {
                     const float e = luminance(ls.radiance) * cosn / (ls.pdf * prob);
-                    out.catcher_unoccluded = e;
-                    out.catcher_occluded =
+                    out.catcher_unoccluded += e;
+                    out.catcher_occluded +=
                         e * transmittance(ctx, offset_ray_origin(sh.p, sh.ng), ls.wi, ls.dist, time, rays);
                 }
             }
@@ -261,28 +266,26 @@ FilmSample trace_camera_sample(const TraceContext& ctx, const CameraRay& cr, con
 
         if (depth >= set.max_depth) break;
 
-        // Next-event estimation.
-        if (!lights.empty()) {
-            float prob;
-            const int li = selector.pick(rng.uniform(db), prob);
+        // Next-event estimation: every light when there are few, else one picked uniformly.
+        const int n_nee = lights.empty() ? 0 : (selector.sample_all() ? static_cast<int>(lights.size()) : 1);
+        for (int k = 0; k < n_nee; ++k) {
+            float prob = 1.0f;
+            const int li = selector.sample_all() ? k : selector.pick(rng.uniform(db), prob);
             const Light& light = *lights[li];
             const bool do_nee = mode != Sampling::Bsdf || light.delta();
-            if (do_nee) {
-                const LightSample ls = light.sample(sh.p, rng.uniform2(db + 1));
-                if (ls.pdf > 0.0f && glm::dot(ls.wi, sh.ng) > 0.0f) {
-                    const vec3 wi = frame.to_local(ls.wi);
-                    const vec3 f = bsdf.eval(wo, wi) * std::max(0.0f, wi.z);
-                    if (max_component(f * ls.radiance) > 0.0f) {
-                        const float T = transmittance(ctx, offset_ray_origin(sh.p, sh.ng), ls.wi, ls.dist, time, rays);
-                        if (T > 0.0f) {
-                            const float pl = ls.pdf * prob;
-                            float w = 1.0f;
-                            if (!ls.delta && mode == Sampling::Mis) w = power_heuristic(pl, bsdf.pdf(wo, wi));
-                            L += beta * f * ls.radiance * (T * w / pl);
-                        }
-                    }
-                }
-            }
+            if (!do_nee) continue;
+            const uint32_t dl = selector.sample_all() ? dim_light(depth, k) : db + 1;
+            const LightSample ls = light.sample(sh.p, rng.uniform2(dl));
+            if (!(ls.pdf > 0.0f) || glm::dot(ls.wi, sh.ng) <= 0.0f) continue;
+            const vec3 wi = frame.to_local(ls.wi);
+            const vec3 f = bsdf.eval(wo, wi) * std::max(0.0f, wi.z);
+            if (!(max_component(f * ls.radiance) > 0.0f)) continue;
+            const float T = transmittance(ctx, offset_ray_origin(sh.p, sh.ng), ls.wi, ls.dist, time, rays);
+            if (T <= 0.0f) continue;
+            const float pl = ls.pdf * prob;
+            float w = 1.0f;
+            if (!ls.delta && mode == Sampling::Mis) w = power_heuristic(pl, bsdf.pdf(wo, wi));
+            L += beta * f * ls.radiance * (T * w / pl);
         }
 
         // BSDF sampling for the next segment.

@@ -20,14 +20,15 @@ LightSample SphereLight::sample(const vec3& p, vec2 u) const {
     const float dist = std::sqrt(dist2);
     const float sin2 = r_ * r_ / dist2;
     const float cos_max = std::sqrt(std::max(0.0f, 1.0f - sin2));
+    const float omc = sin2 / (1.0f + cos_max);
     const vec3 axis = d / dist;
-    s.wi = glm::normalize(Frame(axis).to_world(sample_uniform_cone(u, cos_max)));
+    s.wi = glm::normalize(Frame(axis).to_world(sample_uniform_cone_1mc(u, omc)));
     // Distance to the sphere along wi (nearest root; clamp for grazing samples).
     const float b = glm::dot(s.wi, d);
     const float disc = std::max(0.0f, b * b - (dist2 - r_ * r_));
     s.dist = std::max(0.0f, b - std::sqrt(disc));
     s.radiance = L_;
-    s.pdf = uniform_cone_pdf(cos_max);
+    s.pdf = uniform_cone_pdf_1mc(omc);
     return s;
 }
 
@@ -35,8 +36,9 @@ float SphereLight::pdf(const vec3& p, const vec3& wi) const {
     const vec3 d = c_ - p;
     const float dist2 = glm::dot(d, d);
     if (dist2 <= r_ * r_) return 0.0f;
-    const float cos_max = std::sqrt(std::max(0.0f, 1.0f - r_ * r_ / dist2));
-    return glm::dot(wi, d) >= cos_max * std::sqrt(dist2) ? uniform_cone_pdf(cos_max) : 0.0f;
+    const float sin2 = r_ * r_ / dist2;
+    const float cos_max = std::sqrt(std::max(0.0f, 1.0f - sin2));
+    return glm::dot(wi, d) >= cos_max * std::sqrt(dist2) ? uniform_cone_pdf_1mc(sin2 / (1.0f + cos_max)) : 0.0f;
 }
 
 vec3 SphereLight::radiance(const vec3&) const { return L_; }

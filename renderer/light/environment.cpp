@@ -52,7 +52,7 @@ EnvironmentMap::EnvironmentMap(const ImageRGBA& image, float rotation_deg, float
 vec2 EnvironmentMap::dir_to_uv(const vec3& dir) const {
     // Undo the rotation about +Y.
     const vec3 d(rot_cos_ * dir.x - rot_sin_ * dir.z, dir.y, rot_sin_ * dir.x + rot_cos_ * dir.z);
-    const float theta = std::acos(std::clamp(d.y, -1.0f, 1.0f));
+    const float theta = std::atan2(std::sqrt(d.x * d.x + d.z * d.z), d.y);  // accurate near the poles
     float phi = std::atan2(d.x, -d.z);
     if (phi < 0.0f) phi += 2.0f * kPi;
     return {std::min(phi / (2.0f * kPi), 0.99999994f), std::min(theta / kPi, 0.99999994f)};

@@ -14,6 +14,9 @@ SunLight::SunLight(const vec3& direction, float angular_diameter_deg, const vec3
       irradiance_(irradiance) {
     const float half = glm::radians(std::clamp(angular_diameter_deg, 0.0f, 90.0f)) * 0.5f;
     cos_max_ = half > 0.0f ? std::cos(half) : 1.0f;
+    const float sh = std::sin(0.5f * half);
+    one_minus_cos_ = 2.0f * sh * sh;
+    if (one_minus_cos_ <= 0.0f) cos_max_ = 1.0f;
     const float s = std::sin(half);
     radiance_ = half > 0.0f && cos_max_ < 1.0f ? irradiance / (kPi * s * s) : vec3(0.0f);
 }
@@ -27,15 +30,15 @@ LightSample SunLight::sample(const vec3&, vec2 u) const {
         s.delta = true;
         return s;
     }
-    s.wi = glm::normalize(Frame(dir_).to_world(sample_uniform_cone(u, cos_max_)));
+    s.wi = glm::normalize(Frame(dir_).to_world(sample_uniform_cone_1mc(u, one_minus_cos_)));
     s.radiance = radiance_;
-    s.pdf = uniform_cone_pdf(cos_max_);
+    s.pdf = uniform_cone_pdf_1mc(one_minus_cos_);
     return s;
 }
 
 float SunLight::pdf(const vec3&, const vec3& wi) const {
     if (delta()) return 0.0f;
-    return glm::dot(wi, dir_) >= cos_max_ ? uniform_cone_pdf(cos_max_) : 0.0f;
+    return glm::dot(wi, dir_) >= cos_max_ ? uniform_cone_pdf_1mc(one_minus_cos_) : 0.0f;
 }
 
 vec3 SunLight::radiance(const vec3& dir) const {

@@ -21,7 +21,7 @@ public:
 
 private:
     vec3 dir_;
-    float cos_max_ = 1.0f;
+    float cos_max_ = 1.0f, one_minus_cos_ = 0.0f;
     vec3 irradiance_, radiance_;
 };
 

@@ -53,7 +53,9 @@ TEST(Cutout, ShadowRaysPassTransparentTexels) {
     ASSERT_TRUE(ts.commit());
     ts.scene.lights.push_back(std::make_shared<SunLight>(vec3(0, 1, 0), 0.0f, vec3(E)));
     look(ts.scene.camera, vec3(0, 3, 0), vec3(0), vec3(0, 0, -1), 20.0f);  // sees [-0.53, 0.53]^2
-    const FrameImage img = ts.render(box_settings(16, 16, 8));
+    RenderSettings s = box_settings(16, 16, 8);
+    s.max_depth = 1;  // direct light only (the occluder's underside would bounce light back)
+    const FrameImage img = ts.render(s);
     const float lit = rho / 3.14159265f * E;
     EXPECT_NEAR(region_stats(img, "R", 0, 0, 6, 16).mean, lit, 1e-4);   // under the transparent half
     EXPECT_NEAR(region_stats(img, "R", 10, 0, 16, 16).mean, 0.0, 1e-6); // under the opaque half

@@ -65,7 +65,7 @@ TEST(Determinism, ReportsRayCountsAndHonoursCancel) {
     TestScene ts;
     ts.add(make_ground(0.0f, 20.0f), lambert(vec3(0.5f)));
     ASSERT_TRUE(ts.commit());
-    ts.scene.lights.push_back(std::make_shared<ConstantEnvironment>(vec3(1.0f)));
+    ts.scene.lights.push_back(std::make_shared<SunLight>(vec3(0, 1, 0), 0.0f, vec3(1.0f)));
     look(ts.scene.camera, vec3(0, 2, 0), vec3(0), vec3(0, 0, -1), 30.0f);
     RenderSettings s = box_settings(8, 8, 2);
     s.max_depth = 1;
@@ -75,7 +75,7 @@ TEST(Determinism, ReportsRayCountsAndHonoursCancel) {
     prog.callback = [&](uint64_t d, uint64_t t) { last_done = std::max(last_done, d); last_total = t; };
     auto r = render_frame(ts.scene, s, &prog, &st);
     ASSERT_TRUE(r.ok());
-    // Per sample: camera ray + one NEE shadow ray + one bounce ray (escapes) = 3 queries.
+    // Per sample: camera ray + one NEE shadow ray to the overhead sun + one bounce ray (escapes).
     EXPECT_EQ(st.rays, 8u * 8u * 2u * 3u);
     EXPECT_EQ(r->extra.at("rays"), std::to_string(st.rays));
     EXPECT_EQ(last_done, 128u);

@@ -40,12 +40,12 @@ float left_at(const std::vector<float>& lefts, float t) {
 }
 
 void check_motion(const std::vector<float>& lefts, float width) {
-    const int W = 32, H = 2, spp = 1024;
+    const int W = 32, H = 4, spp = 1024;
     TestScene ts;
     ts.add(moving_quad(lefts, width), lambert(vec3(0.5f)), /*dynamic=*/true);
     ASSERT_TRUE(ts.commit());
     ts.scene.lights.push_back(std::make_shared<ConstantEnvironment>(vec3(1.0f)));
-    const float fov = 30.0f;
+    const float fov = 12.0f;  // the image spans x in [-4.2, 4.2] m at z = -5
     look(ts.scene.camera, vec3(0), vec3(0, 0, -1), vec3(0, 1, 0), fov);
     RenderSettings s = box_settings(W, H, spp);
     s.max_depth = 1;

@@ -270,3 +270,51 @@ TEST(GltfImport, RejectsMalformedJsonWithOffset) {
     ASSERT_FALSE(scene.ok());
     EXPECT_EQ(scene.error().str(), "prop.gltf: offset 0x26: invalid JSON: unexpected character");
 }
+
+TEST(GltfImport, KeepsExternalImageBytesAndReadsDataUriBuffersAndMaterials) {
+    fs::path d = test::scratch_dir("gltf_external_image");
+    fs::create_directories(d / "tex");
+    std::vector<unsigned char> png = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A, 1, 2, 3, 4, 5};  // bytes are kept, not decoded
+    write_file(d / "tex" / "wood.png", png);
+    // The triangle's buffer inline as base64.
+    const std::vector<unsigned char> bin = triangle_bin().bytes;
+    static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string b64;
+    for (size_t i = 0; i < bin.size(); i += 3) {
+        uint32_t v = uint32_t(bin[i]) << 16 | (i + 1 < bin.size() ? uint32_t(bin[i + 1]) << 8 : 0) |
+                     (i + 2 < bin.size() ? uint32_t(bin[i + 2]) : 0);
+        b64 += k[(v >> 18) & 63];
+        b64 += k[(v >> 12) & 63];
+        b64 += i + 1 < bin.size() ? k[(v >> 6) & 63] : '=';
+        b64 += i + 2 < bin.size() ? k[v & 63] : '=';
+    }
+    std::string json = triangle_gltf(R"("scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],
+        "images":[{"uri":"tex/wood.png"}],"textures":[{"source":0}],
+        "materials":[{"name":"wood","pbrMetallicRoughness":{"baseColorFactor":[0.5,0.25,1,1],
+          "baseColorTexture":{"index":0},"roughnessFactor":0.7,"metallicFactor":0.1},
+          "alphaMode":"MASK","alphaCutoff":0.2,"doubleSided":true,"emissiveFactor":[1,0.5,0]}])",
+                                     "data:application/octet-stream;base64," + b64);
+    json.replace(json.find(R"("mode":4})"), 9, R"("mode":4,"material":0})");
+    write_file(d / "prop.gltf", json);
+    Diagnostics diag;
+    auto scene = read_gltf(d / "prop.gltf", GltfLimits{}, diag);
+    ASSERT_TRUE(scene.ok()) << scene.error().str();
+    ASSERT_EQ(scene->images.size(), 1u);
+    EXPECT_EQ(scene->images[0].mime_type, "image/png");
+    ASSERT_EQ(scene->images[0].encoded.size(), png.size());
+    EXPECT_EQ(std::memcmp(scene->images[0].encoded.data(), png.data(), png.size()), 0);
+    ASSERT_EQ(scene->materials.size(), 1u);
+    const GltfMaterial& m = scene->materials[0];
+    EXPECT_EQ(m.name, "wood");
+    EXPECT_EQ(m.base_color_factor, glm::vec4(0.5f, 0.25f, 1, 1));
+    EXPECT_EQ(m.base_color_image, 0);
+    EXPECT_FLOAT_EQ(m.roughness, 0.7f);
+    EXPECT_FLOAT_EQ(m.metallic, 0.1f);
+    EXPECT_EQ(m.alpha_mode, GltfMaterial::AlphaMode::Mask);
+    EXPECT_FLOAT_EQ(m.alpha_cutoff, 0.2f);
+    EXPECT_TRUE(m.double_sided);
+    EXPECT_EQ(m.emissive_factor, glm::vec3(1, 0.5f, 0));
+    ASSERT_EQ(scene->primitives.size(), 1u);
+    EXPECT_EQ(scene->primitives[0].material, 0);
+    expect_vec3(scene->primitives[0].positions[2], {0, 1, 0});
+}

@@ -31,7 +31,9 @@ Decoded decode_with_oiio(const fs::path& dir, const std::vector<std::byte>& png)
     const fs::path f = dir / "img.png";
     std::ofstream(f, std::ios::binary).write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
     Decoded d;
-    auto in = OIIO::ImageInput::open(f.string());
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);  // keep straight alpha (OIIO premultiplies by default)
+    auto in = OIIO::ImageInput::open(f.string(), &config);
     if (!in) return d;
     const OIIO::ImageSpec& spec = in->spec();
     d.w = spec.width;

@@ -114,10 +114,10 @@ TEST(GltfRoundTrip, PositionAccessorsCarryMinMax) {
 TEST(GltfRoundTrip, RejectsInvalidSceneWithoutWritingAFile) {
     const fs::path d = test::scratch_dir("gltf_write_invalid");
     GltfScene s = sample_scene();
-    s.primitives[1].indices = {0, 1, 5};
+    s.primitives[2].indices = {0, 1, 5};
     auto w = write_glb(s, d / "bad.glb");
     ASSERT_FALSE(w.ok());
-    EXPECT_EQ(w.error().str(), "bad.glb: primitive 1 ('bare'): index 5 >= 3 vertices");
+    EXPECT_EQ(w.error().str(), "bad.glb: primitive 2 ('bare'): index 5 >= 3 vertices");
     EXPECT_FALSE(fs::exists(d / "bad.glb"));
 }
 

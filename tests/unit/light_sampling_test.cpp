@@ -95,7 +95,7 @@ TEST(SphereLight, ConeSamplingGivesExactIrradiance) {
 }
 
 TEST(QuadLight, AreaSamplingPdfMatchesAndEmitsOneSided) {
-    const QuadLight q(vec3(-0.5f, 2, -0.5f), vec3(0, 0, 1), vec3(1, 0, 0), vec3(1.0f));  // normal -Y
+    const QuadLight q(vec3(-0.5f, 2, -0.5f), vec3(1, 0, 0), vec3(0, 0, 1), vec3(1.0f));  // normal -Y
     const vec3 p(0.2f, 0, 0.1f);
     double est = 0.0;
     const int n = 50000;
@@ -106,8 +106,16 @@ TEST(QuadLight, AreaSamplingPdfMatchesAndEmitsOneSided) {
         est += s.radiance.r * s.wi.y / s.pdf;
     }
     est /= n;
-    // Irradiance of a unit-radiance 1x1 square at height 2 is about L * A * cos^2 / d^2 ~ 0.23.
-    EXPECT_NEAR(est, 0.2295, 0.01);
+    // Exact irradiance by midpoint integration over the square: E = int L cos_p cos_l / r^2 dA.
+    double exact = 0.0;
+    const int m = 400;
+    for (int i = 0; i < m; ++i)
+        for (int j = 0; j < m; ++j) {
+            const vec3 d = vec3(-0.5f + (i + 0.5f) / m, 2.0f, -0.5f + (j + 0.5f) / m) - p;
+            const double r2 = glm::dot(d, d);
+            exact += (d.y * d.y / (r2 * r2)) / (double(m) * m);
+        }
+    EXPECT_NEAR(est, exact, 0.01 * exact);
     EXPECT_EQ(q.sample(vec3(0, 3, 0), vec2(0.5f)).pdf, 0.0f);  // behind the emitting side
     Ray r;
     r.origin = p;

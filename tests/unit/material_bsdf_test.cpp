@@ -59,7 +59,8 @@ TEST_P(BsdfParams, WhiteFurnaceEnergyAtMostOne) {
     const McResult r = mc(b, wo, n);
     // Per-sample weights are bounded by a few units here; 5 sigma of the mean is < 0.01.
     EXPECT_LE(r.energy, 1.0 + 0.01) << "roughness " << roughness << " theta " << theta;
-    EXPECT_GT(r.energy, 0.8);
+    // Single-scattering GGX loses energy when rough and grazing (about 22% at roughness 1, 75 deg).
+    EXPECT_GT(r.energy, 0.7);
 }
 
 TEST_P(BsdfParams, PdfIntegratesToProbabilityOfValidSample) {

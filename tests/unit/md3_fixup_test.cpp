@@ -146,7 +146,9 @@ TEST(Md3Fixups, MapsExporterMinusZCodeToMinusZ) {
     const Md3Model m2 = read_ok(b.build(), d2, off);
     EXPECT_FALSE(d2.contains("0x8000"));
     for (size_t i = 0; i < m2.surfaces[0].normal_codes.size(); ++i)
-        if (m2.surfaces[0].normal_codes[i] == 0x8000) EXPECT_NEAR(m2.surfaces[0].normals[i].z, 1.0f, 1e-6f);
+        if (m2.surfaces[0].normal_codes[i] == 0x8000) {
+            EXPECT_NEAR(m2.surfaces[0].normals[i].z, 1.0f, 1e-6f);
+        }
 }
 
 TEST(Md3Fixups, RecomputesGarbageNormalsInEveryFrame) {

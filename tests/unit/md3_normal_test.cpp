@@ -114,9 +114,10 @@ TEST(NormalEncoder, TruncatesLikeIdToolAndRoundTripsWithinOneBin) {
     EXPECT_EQ(test::encode_normal({0, 1, 0}), (63 << 8) | 63);
     // -X: atan2 = 180 -> 127.5 -> 127.
     EXPECT_EQ(test::encode_normal({-1, 0, 0}), (127 << 8) | 63);
-    // Truncation loses < 1 bin (1.41 deg) per angle.
+    // Truncation loses < 1 bin (1.41 deg) per angle; a negative azimuth wraps by 256 bins (& 0xff)
+    // while a turn is 255 bins, which costs up to one more azimuth bin: < 3 deg in all.
     for (vec3 n : {vec3(0.3f, -0.5f, 0.8f), vec3(-0.7f, -0.1f, -0.2f), vec3(0.1f, 0.9f, 0.05f)}) {
         n = glm::normalize(n);
-        EXPECT_LT(angle_deg(decode_normal(test::encode_normal(n), NormalDecode::Seed), n), 2.0);
+        EXPECT_LT(angle_deg(decode_normal(test::encode_normal(n), NormalDecode::Seed), n), 3.0);
     }
 }

@@ -69,7 +69,7 @@ TEST(Md3Reader, RoundTripsFramesTagsAndSurfaces) {
     EXPECT_EQ(s.position(1, 3), vec3(0, 1, 1));
     EXPECT_EQ(s.xyz[4 + 1], (std::array<int16_t, 3>{64, 0, 64}));
     EXPECT_EQ(s.normal_codes[0], 0x0080);
-    EXPECT_NEAR(s.normal(1, 3).z, -1.0f, 1e-6f);
+    EXPECT_NEAR(s.normal(1, 3).z, -1.0f, 1e-4f);  // seed lng 128 = 180.7 deg: -Z is not exact
     EXPECT_EQ(d.warning_count(), 0u) << (d.items().empty() ? "" : d.items()[0].str());
 }
 

@@ -58,9 +58,21 @@ TEST(Md3Validate, RejectsFileSmallerThanHeader) {
     EXPECT_EQ(read_error({}), "upper.md3: offset 0x0: file too small (0 bytes, the header needs 108)");
 }
 
-TEST(Md3Validate, RejectsTruncatedSurface) {
+TEST(Md3Validate, RejectsTruncatedFile) {
     Md3FileLayout L;
     auto bytes = sample_builder().build(&L);
+    bytes.resize(L.end - 60);
+    EXPECT_EQ(read_error(bytes), "upper.md3: offset 0x68: end offset " + std::to_string(L.end) + " outside file (size " +
+                                     std::to_string(L.end - 60) + ")");
+}
+
+TEST(Md3Validate, RejectsTruncatedSurface) {
+    Md3FileLayout L;
+    (void)sample_builder().build(&L);  // layout first: argument evaluation order is unspecified
+    Md3Builder b = sample_builder();
+    (void)b.build(&L);
+    b.patch_i32("ofsEnd", static_cast<int32_t>(L.surface[0].xyz + 4));  // header claims the cut size
+    auto bytes = b.build(&L);
     bytes.resize(L.surface[0].xyz + 4);
     const uint64_t end = L.surface[0].end;
     EXPECT_EQ(read_error(bytes), "upper.md3: offset " + hex(L.surface[0].start + 104) + ": surface 'u_torso': ofsEnd " +
@@ -102,7 +114,7 @@ TEST(Md3Validate, RejectsHugeCountsBeforeAllocating) {
     EXPECT_EQ(error_with("numSurfaces", 100000), "upper.md3: offset 0x54: numSurfaces 100000 exceeds the reader limit 256");
     // Under the cap but more than the file can hold.
     Md3FileLayout L;
-    (void)sample_builder().build(&L);
+    (void)sample_builder().build(&L);  // layout first: argument evaluation order is unspecified
     EXPECT_EQ(error_with("numFrames", 3000), "upper.md3: offset 0x4c: 3000 frames with 2 tags need " +
                                                  std::to_string(3000 * (56 + 2 * 112)) + " bytes, file has " +
                                                  std::to_string(L.end));
@@ -119,6 +131,7 @@ TEST(Md3Validate, RejectsXyzExtentThatOverflowsInt32) {
     Md3Builder b = sample_builder();
     b.patch_i32("surface[0].numVerts", 65536);
     Md3FileLayout L;
+    (void)sample_builder().build(&L);  // layout first: argument evaluation order is unspecified
     const std::string e = read_error(b.build(&L));
     EXPECT_EQ(e, "upper.md3: offset " + hex(L.surface[0].start + 96) + ": surface 'u_torso': st block [" +
                      hex(L.surface[0].st) + ", " + hex(L.surface[0].st + 65536ull * 8) + ") outside surface [" +
@@ -127,12 +140,14 @@ TEST(Md3Validate, RejectsXyzExtentThatOverflowsInt32) {
 
 TEST(Md3Validate, RejectsSurfaceFrameCountMismatch) {
     Md3FileLayout L;
+    (void)sample_builder().build(&L);  // layout first: argument evaluation order is unspecified
     const std::string e = error_with("surface[0].numFrames", 3, &L);
     EXPECT_EQ(e, "upper.md3: offset " + hex(L.surface[0].start + 72) + ": surface 'u_torso' has 3 frames, model has 2");
 }
 
 TEST(Md3Validate, RejectsNonPositiveSurfaceOfsEnd) {
     Md3FileLayout L;
+    (void)sample_builder().build(&L);  // layout first: argument evaluation order is unspecified
     EXPECT_EQ(error_with("surface[0].ofsEnd", 0, &L),
               "upper.md3: offset " + hex(L.surface[0].start + 104) + ": surface 'u_torso': non-positive ofsEnd (0)");
     EXPECT_EQ(error_with("surface[0].ofsEnd", -108, &L),
@@ -141,6 +156,7 @@ TEST(Md3Validate, RejectsNonPositiveSurfaceOfsEnd) {
 
 TEST(Md3Validate, RejectsTriangleIndexOutOfRangeAtItsOffset) {
     Md3FileLayout L;
+    (void)sample_builder().build(&L);  // layout first: argument evaluation order is unspecified
     const std::string e = error_with("surface[0].triangle[1][2]", 907, &L);
     const uint64_t at = L.surface[0].triangles + 12 + 8;
     EXPECT_EQ(e, "upper.md3: offset " + hex(at) + ": surface 'u_torso': triangle 1 index 907 >= 4 vertices");
@@ -152,6 +168,7 @@ TEST(Md3Validate, RejectsNonFiniteSt) {
     Md3Builder b = sample_builder();
     b.patch_f32("surface[0].st[2]", std::nanf(""), 4);
     Md3FileLayout L;
+    (void)sample_builder().build(&L);  // layout first: argument evaluation order is unspecified
     EXPECT_EQ(read_error(b.build(&L)),
               "upper.md3: offset " + hex(L.surface[0].st + 16) + ": surface 'u_torso': st of vertex 2 is not finite");
     Md3Builder b2 = sample_builder();
@@ -164,6 +181,7 @@ TEST(Md3Validate, RejectsNonFiniteTagsAndFrames) {
     Md3Builder b = sample_builder();
     b.patch_f32("tag[1][0].origin", NAN, 8);
     Md3FileLayout L;
+    (void)sample_builder().build(&L);  // layout first: argument evaluation order is unspecified
     EXPECT_EQ(read_error(b.build(&L)), "upper.md3: offset " + hex(L.tags + 2 * 112) + ": tag 'tag_head' frame 1: origin or axis not finite");
     Md3Builder b2 = sample_builder();
     b2.patch_f32("frame[1].radius", INFINITY);
@@ -174,13 +192,14 @@ TEST(Md3Validate, RejectsZeroTagAxisRow) {
     Md3Builder b = sample_builder();
     b.patch_f32("tag[0][1].axis", 0.0f, 12 + 4);  // row 1 = (0, 1, 0) -> (0, 0, 0)
     Md3FileLayout L;
+    (void)sample_builder().build(&L);  // layout first: argument evaluation order is unspecified
     EXPECT_EQ(read_error(b.build(&L)),
               "upper.md3: offset " + hex(L.tags + 112 + 76 + 12) + ": tag 'tag_weapon' frame 0: zero axis (row 1 length 0)");
 }
 
 TEST(Md3Validate, RejectsHeaderOffsetsOutsideFile) {
     Md3FileLayout L;
-    (void)sample_builder().build(&L);
+    (void)sample_builder().build(&L);  // layout first: argument evaluation order is unspecified
     const std::string size = std::to_string(L.end);
     EXPECT_EQ(error_with("ofsFrames", static_cast<int32_t>(L.end + 10)),
               "upper.md3: offset 0x5c: frames offset " + std::to_string(L.end + 10) + " outside file (size " + size + ")");
@@ -194,6 +213,7 @@ TEST(Md3Validate, RejectsHeaderOffsetsOutsideFile) {
 
 TEST(Md3Validate, WarnsWhenHeaderOfsEndIsNotFileSize) {
     Md3FileLayout L;
+    (void)sample_builder().build(&L);  // layout first: argument evaluation order is unspecified
     Md3Builder b = sample_builder();
     auto bytes = b.build(&L);
     bytes.resize(bytes.size() + 16);  // trailing junk
@@ -204,6 +224,7 @@ TEST(Md3Validate, WarnsWhenHeaderOfsEndIsNotFileSize) {
 
 TEST(Md3Validate, RejectsSurfacePayloadOutsideSurface) {
     Md3FileLayout L;
+    (void)sample_builder().build(&L);  // layout first: argument evaluation order is unspecified
     const std::string e = error_with("surface[0].ofsXyzNormals", 40, &L);
     const auto& s = L.surface[0];
     EXPECT_EQ(e, "upper.md3: offset " + hex(s.start + 100) + ": surface 'u_torso': xyzNormals block [" + hex(s.start + 40) +
@@ -227,4 +248,40 @@ TEST(Md3Validate, NeverCrashesOnSingleByteCorruption) {
     }
     EXPECT_GT(failed, 40);  // counts, offsets and idents are all checked
     EXPECT_GT(loaded, 40);  // names and unused fields are not
+}
+
+TEST(Md3Validate, RandomMutationsEitherFailCleanlyOrYieldConsistentModels) {
+    Md3Builder b = sample_builder();
+    test::add_sphere_surface(b, "ball", 10.0f, 1);
+    const auto good = b.build();
+    uint32_t rng = 99;
+    auto next = [&rng] { return rng = rng * 1664525u + 1013904223u; };
+    int loaded = 0, failed = 0;
+    for (int iter = 0; iter < 3000; ++iter) {
+        auto bytes = good;
+        const int flips = 1 + static_cast<int>(next() % 4);
+        for (int k = 0; k < flips; ++k) bytes[next() % bytes.size()] = static_cast<std::byte>(next() >> 24);
+        if (next() % 8 == 0) bytes.resize(next() % bytes.size());
+        Diagnostics d;
+        auto r = read_md3(bytes, "fuzz.md3", {}, d);
+        if (!r.ok()) {
+            ++failed;
+            continue;
+        }
+        ++loaded;
+        const Md3Model& m = *r;
+        ASSERT_EQ(m.frames.size(), static_cast<size_t>(m.num_frames));
+        ASSERT_EQ(m.tags.size(), static_cast<size_t>(m.num_frames) * m.num_tags);
+        for (const auto& s : m.surfaces) {
+            const size_t nvf = static_cast<size_t>(s.num_verts) * s.num_frames;
+            ASSERT_EQ(s.xyz.size(), nvf);
+            ASSERT_EQ(s.normals.size(), nvf);
+            ASSERT_EQ(s.st.size(), static_cast<size_t>(s.num_verts));
+            for (const auto& t : s.triangles)
+                for (uint32_t i : t) ASSERT_LT(i, static_cast<uint32_t>(s.num_verts));
+            for (const vec3& n : s.normals) ASSERT_NEAR(glm::length(n), 1.0f, 1e-4f);
+        }
+    }
+    EXPECT_GT(loaded, 100);
+    EXPECT_GT(failed, 100);
 }

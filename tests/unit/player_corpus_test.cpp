@@ -62,8 +62,9 @@ TEST(PlayerCorpus, EveryPlayerAssemblesWithEverySkinItShips) {
                     if (m.kind == SurfaceMaterial::Kind::Hidden) { ++hidden; continue; }
                     if (m.kind == SurfaceMaterial::Kind::DefaultGrey) { ++grey; continue; }
                     ++textured;
-                    if (m.image != "$whiteimage")
+                    if (m.image != "$whiteimage") {
                         EXPECT_TRUE(c.vfs.exists(m.image)) << name << "/" << skin << ": " << m.image;
+                    }
                 }
             }
         }

@@ -51,7 +51,11 @@ TEST(ShaderScript, UnbalancedFileIsIgnoredAsAWhole) {
 TEST(ShaderScript, CullVariants) {
     std::string text;
     const char* parms[] = {"none", "twosided", "DISABLE", "back", "backside", "BackSided", "front"};
-    for (int i = 0; i < 7; ++i) text += "s" + std::to_string(i) + " { cull " + parms[i] + " { map a.tga } }\n";
+    for (int i = 0; i < 7; ++i) {
+        text += 's';
+        text += std::to_string(i);
+        text += std::string(" { cull ") + parms[i] + " { map a.tga } }\n";
+    }
     text += "s7 { { map a.tga } }\n";
     ShaderLibrary lib;
     Diagnostics d;

@@ -95,7 +95,7 @@ TEST(Skin, TagTokenConsumesOnlyItselfSoAValueBecomesASurface) {
 
 TEST(Skin, TagSubstringTestIsCaseSensitiveAndAnywhere) {
     Diagnostics d;
-    auto s = parse("my_tag_x,foo.tga\nTAG_HEAD,bar.tga\n", d);
+    auto s = parse("my_tag_x\nTAG_HEAD,bar.tga\n", d);
     ASSERT_TRUE(s);
     ASSERT_EQ(s->entries.size(), 1u);
     EXPECT_EQ(s->entries[0].surface, "tag_head");  // uppercase is not a tag; the name is lowercased
@@ -135,13 +135,27 @@ TEST(Skin, NoEntriesIsAnError) {
 
 TEST(Skin, MoreThan256EntriesWarnsAndKeepsTheFirst256) {
     std::string text;
-    for (int i = 0; i < 300; ++i) text += "s" + std::to_string(i) + ",x.tga\n";
+    for (int i = 0; i < 300; ++i) {
+        text += 's';
+        text += std::to_string(i);
+        text += ",x.tga\n";
+    }
     Diagnostics d;
     auto s = parse(text, d);
     ASSERT_TRUE(s);
     EXPECT_EQ(s->entries.size(), 256u);
     EXPECT_EQ(s->entries.back().surface, "s255");
     EXPECT_TRUE(d.contains("300 entries"));
+}
+
+TEST(Skin, CheckAgainstModelSurfacesReportsBothDirections) {
+    Diagnostics d;
+    auto s = parse("u_torso,a.tga\nu_extra,b.tga\n", d);
+    ASSERT_TRUE(s);
+    check_skin_surfaces(*s, {"u_torso", "u_arm"}, d);
+    EXPECT_EQ(d.warning_count(), 1u);
+    EXPECT_TRUE(d.contains("surface u_arm has no skin entry (engine draws default grey)"));
+    EXPECT_TRUE(d.contains("skin surface 'u_extra' is not in the model"));
 }
 
 TEST(SkinCandidates, NonTeamOrderForDefaultAndNamedSkins) {

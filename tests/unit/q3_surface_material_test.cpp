@@ -191,9 +191,10 @@ TEST(PlayerLookup, PlayerFilesFallBackAndListing) {
     for (const char* f : {"lower.md3", "upper.md3", "animation.cfg"}) touch(root, std::string("models/players/foo/") + f);
     touch(root, "models/players/heads/foo/foo.md3");
     for (const char* f : {"lower.md3", "upper.md3", "head.md3", "animation.cfg"}) {
-        touch(root, std::string("models/players/characters/bar/") + f);
+        touch(root, std::string("models/players/characters/bar/") + f);  // head.md3 here is not looked for
         touch(root, std::string("models/players/baz/") + f);
     }
+    touch(root, "models/players/heads/bar/bar.md3");
     touch(root, "models/players/empty/lower.md3");
     Vfs vfs;
     ASSERT_TRUE(vfs.mount_dir(root));
@@ -205,6 +206,7 @@ TEST(PlayerLookup, PlayerFilesFallBackAndListing) {
     ASSERT_TRUE(bar);
     EXPECT_EQ(bar->upper, "models/players/characters/bar/upper.md3");
     EXPECT_EQ(bar->animation_cfg, "models/players/characters/bar/animation.cfg");
+    EXPECT_EQ(bar->head, "models/players/heads/bar/bar.md3");
     auto empty = find_player_files(vfs, "empty");
     ASSERT_FALSE(empty);
     EXPECT_NE(empty.error().message.find("upper.md3"), std::string::npos);

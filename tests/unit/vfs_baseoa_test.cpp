@@ -64,7 +64,10 @@ TEST(VfsBaseoa, ListsShaderScriptsAndPlayerFolders) {
     auto players = vfs.list_dirs("models/players");
     EXPECT_TRUE(contains(players, "models/players/sergei"));
     EXPECT_TRUE(contains(players, "models/players/neko"));
-    EXPECT_TRUE(contains(players, "models/players/sarge") || players.size() >= 15u);
+    // 18 folders hold files under models/players in the four Debian paks (counted with Python's
+    // zipfile), including hnt, which has textures but no MD3.
+    EXPECT_GE(players.size(), 18u);
+    EXPECT_TRUE(contains(players, "models/players/hnt"));
 }
 
 TEST(VfsBaseoa, Patch088OverridesEarlierPaks) {

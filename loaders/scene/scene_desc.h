@@ -1,0 +1,222 @@
+// loaders/scene/scene_desc.h — SceneDesc: the plain-data result of parsing a scene file.
+//
+// Every record keeps the SourceLoc of the TOML table (or value) it came from, so later stages
+// (asset loading, animation-name checks) can report "shot.toml:14:9: ..." errors. Defaults here
+// are the documented defaults of docs/scene-format.md. Paths of assets, props and environment
+// maps are absolute (resolved against the scene folder); output paths stay relative to it.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "loaders/base/error.h"
+#include "loaders/base/math.h"
+
+namespace md3r {
+
+// A string from the scene file together with where it was written (animation names, tags).
+struct SceneName {
+    std::string name;
+    SourceLoc loc;
+};
+
+enum class SceneFilter { Box, Gaussian, BlackmanHarris };
+enum class SceneBvhUpdate { Auto, Refit, Rebuild };
+enum class SceneNormalDecode { Seed, Engine, Div256 };  // "seed" | "engine" | "256"
+
+struct SceneRender {
+    SourceLoc loc;
+    int width = 960;
+    int height = 540;
+    int spp = 64;
+    int max_depth = 8;
+    uint64_t seed = 0;
+    int threads = 0;  // 0 = all hardware threads
+    SceneFilter filter = SceneFilter::Gaussian;
+    float filter_radius = 1.5f;  // pixels
+    SceneBvhUpdate bvh_update = SceneBvhUpdate::Auto;
+    bool transparent_film = false;
+    SceneNormalDecode normal_decode = SceneNormalDecode::Seed;
+    float exposure = 0.0f;  // stops, previews only
+};
+
+enum class SceneAov { Albedo, Normal, Depth, Id, Motion };
+
+struct SceneOutput {
+    SourceLoc loc;
+    std::filesystem::path path = "out/frame.####.exr";  // relative to the scene folder (or absolute)
+    bool preview = true;
+    std::filesystem::path preview_path = "out/frame.####.png";
+    std::vector<SceneAov> aovs = {SceneAov::Albedo, SceneAov::Normal, SceneAov::Depth, SceneAov::Id, SceneAov::Motion};
+};
+
+// Scene time of frame f is f / fps seconds.
+struct SceneFrames {
+    SourceLoc loc;
+    int start = 1;
+    int end = 1;  // inclusive
+    double fps = 24.0;
+};
+
+// A camera aim point / turntable target: a world point, a character, or a character's tag.
+struct SceneTarget {
+    enum class Kind { Point, Character, Tag };
+    Kind kind = Kind::Point;
+    vec3 point{0.0f};
+    std::string character;  // Character / Tag: a [[character]] name (checked by the parser)
+    std::string tag;        // Tag: e.g. "tag_head" (checked against the model by the caller)
+    SourceLoc loc;
+};
+
+struct SceneCameraKey {
+    SourceLoc loc;
+    double frame = 1.0;
+    vec3 position{0.0f};
+    SceneTarget look_at;
+    std::optional<float> fov_deg;         // else the camera's fov
+    std::optional<float> focus_distance;  // else the camera's
+    std::optional<float> aperture;        // else the camera's
+};
+
+enum class SceneCameraMode { Static, Keys, Turntable };
+enum class SceneKeyInterp { Linear, CatmullRom };
+enum class SceneSpin { Camera, Character };
+
+struct SceneTurntable {
+    SourceLoc loc;
+    SceneTarget target;
+    float radius = 1.0f;
+    float height = 0.0f;       // camera height above the target point
+    float turns = 1.0f;        // over the frame range
+    float start_angle = 0.0f;  // degrees
+    float tilt = 0.0f;         // degrees
+    SceneSpin spin = SceneSpin::Camera;
+};
+
+struct SceneCamera {
+    SourceLoc loc;
+    SceneCameraMode mode = SceneCameraMode::Static;
+    float fov_deg = 40.0f;  // vertical; derived from focal_length/sensor_height when those are given
+    float focal_length_mm = 0.0f;   // 0 = not given
+    float sensor_height_mm = 0.0f;  // 0 = not given
+    float aperture = 0.0f;          // f-stop, 0 = pinhole
+    float focus_distance = 0.0f;    // metres, 0 = auto (distance to look_at)
+    float shutter_open = -0.25f;    // frames, relative to the frame
+    float shutter_close = 0.25f;
+    int time_samples = 2;
+    vec3 up{0.0f, 1.0f, 0.0f};
+    // Static
+    vec3 position{0.0f};
+    SceneTarget look_at;
+    // Keys
+    std::vector<SceneCameraKey> keys;  // sorted by frame
+    SceneKeyInterp interpolation = SceneKeyInterp::Linear;
+    // SceneTurntable
+    SceneTurntable turntable;
+};
+
+struct SceneAssets {
+    SourceLoc loc;
+    std::vector<std::filesystem::path> base = {"/usr/share/games/openarena/baseoa"};
+    std::vector<std::filesystem::path> pk3;
+    std::vector<std::filesystem::path> dirs;
+};
+
+// One entry of a character's animation timeline. Names are validated later by the caller.
+struct SceneTrack {
+    SourceLoc loc;
+    double at_seconds = 0.0;
+    bool from_frame = false;  // written as at_frame (at_seconds = at_frame / fps)
+    std::optional<SceneName> legs;
+    std::optional<SceneName> torso;
+    std::optional<SceneName> both;  // BOTH_*: drives legs and torso
+    float speed = 1.0f;
+};
+
+enum class SceneCharInterp { Linear, Cubic };
+
+struct SceneCharacter {
+    SourceLoc loc;
+    std::string name;
+    std::string model;
+    SourceLoc model_loc;
+    std::string skin = "default";
+    std::string team = "default";
+    std::string weapon;  // "" = none
+    SourceLoc weapon_loc;
+    vec3 position{0.0f};
+    float yaw_deg = 0.0f;
+    float scale = 1.0f;
+    bool head_animates = false;
+    SceneCharInterp interpolation = SceneCharInterp::Linear;
+    std::vector<SceneTrack> tracks;  // sorted by at_seconds; never empty after parsing
+};
+
+enum class SceneLightType { Environment, Sun, Sphere, Quad };
+
+struct SceneLight {
+    SourceLoc loc;
+    SceneLightType type = SceneLightType::Environment;
+    vec3 color{1.0f};
+    float intensity = 1.0f;
+    // environment
+    std::optional<std::filesystem::path> map;  // absolute
+    float rotation_deg = 0.0f;
+    // sun
+    vec3 direction{0.0f, 1.0f, 0.0f};  // normalized, pointing towards the sun
+    float angular_diameter_deg = 0.53f;
+    // sphere / quad
+    vec3 position{0.0f};
+    float radius = 0.0f;
+    vec3 u{0.0f}, v{0.0f};  // quad edges
+};
+
+struct SceneProp {
+    SourceLoc loc;
+    std::filesystem::path file;  // absolute
+    vec3 position{0.0f};
+    vec3 rotation_deg{0.0f};  // matrix Ry * Rx * Rz (z applied first)
+    vec3 scale{1.0f};
+};
+
+struct SceneGround {
+    SourceLoc loc;
+    bool enabled = true;
+    float height = 0.0f;
+    float size = 50.0f;
+    vec3 color{0.5f};
+    bool shadow_catcher = false;
+};
+
+struct SceneMaterial {
+    SourceLoc loc;
+    std::string character;  // a [[character]] name
+    std::string surface;    // MD3 surface name or "*"
+    std::optional<float> roughness;
+    std::optional<float> specular;
+    std::optional<vec3> emission;
+};
+
+struct SceneDesc {
+    // Where the scene came from (used by apply_override to re-validate the whole scene).
+    std::string file_name;
+    std::filesystem::path scene_dir;  // absolute
+    std::string source_text;
+    std::vector<std::string> overrides;  // "key=value" applied in order, normalized
+
+    SceneRender render;
+    SceneOutput output;
+    SceneFrames frames;
+    SceneCamera camera;
+    SceneAssets assets;
+    std::vector<SceneCharacter> characters;
+    std::vector<SceneLight> lights;  // empty: the caller adds a default sky + sun
+    std::vector<SceneProp> props;
+    SceneGround ground;
+    std::vector<SceneMaterial> materials;
+};
+
+}  // namespace md3r

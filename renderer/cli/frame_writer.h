@@ -1,0 +1,23 @@
+// renderer/cli/frame_writer.h — writing a rendered frame: EXR (all channels) plus an optional
+// PNG preview, both through temp files + rename.
+#pragma once
+
+#include <filesystem>
+
+#include "loaders/base/expected.h"
+#include "renderer/output/frame_image.h"
+
+namespace md3r::cli {
+
+struct FrameOutputs {
+    std::filesystem::path exr;       // required
+    std::filesystem::path preview;   // empty = none
+    float exposure = 0.0f;
+};
+
+Expected<void> write_frame_outputs(const FrameImage& image, const FrameOutputs& out);
+
+// "WxH" → width, height (1..16384).
+Expected<void> parse_resolution(const std::string& s, int& w, int& h);
+
+}  // namespace md3r::cli

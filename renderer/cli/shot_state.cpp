@@ -1,0 +1,161 @@
+// renderer/cli/shot_state.cpp — building and updating the render-ready scene of a job.
+#include "renderer/cli/shot_state.h"
+
+#include "loaders/image/image_reader.h"
+#include "renderer/texture/texture.h"
+
+namespace md3r::cli {
+
+ShotState::ShotState(Vfs vfs) : vfs_(std::move(vfs)) {
+    shaders_ = load_shader_library(vfs_, shader_diags_);
+    default_texture_ = Texture::create(engine_default_image());
+}
+
+std::shared_ptr<const Texture> ShotState::texture(const std::string& vpath) {
+    if (auto it = textures_.find(vpath); it != textures_.end()) return it->second;
+    std::shared_ptr<const Texture> tex = default_texture_;
+    auto bytes = vfs_.read(vpath);
+    if (!bytes) {
+        diags_.warn({}, bytes.error().str() + " (using the engine's default texture)");
+    } else if (auto img = decode_image(*bytes, vpath); !img) {
+        diags_.warn({}, img.error().str() + " (using the engine's default texture)");
+    } else {
+        tex = Texture::create(*img);
+    }
+    textures_[vpath] = tex;
+    return tex;
+}
+
+const AlphaMask* ShotState::alpha_mask(const std::string& vpath, AlphaMask::Func func) {
+    std::string key = vpath + "#" + std::to_string(static_cast<int>(func));
+    if (auto it = masks_.find(key); it != masks_.end()) return it->second.get();
+    auto bytes = vfs_.read(vpath);
+    if (!bytes) return nullptr;
+    auto img = decode_image(*bytes, vpath);
+    if (!img) return nullptr;
+    auto mask = std::make_unique<AlphaMask>(make_alpha_mask(*img, func));
+    const AlphaMask* p = mask.get();
+    masks_[key] = std::move(mask);
+    return p;
+}
+
+Material ShotState::make_material(const SurfaceMaterial& sm) {
+    Material m;
+    m.two_sided = sm.two_sided;
+    m.unlit = sm.unlit;
+    m.roughness = 0.55f;
+    m.specular = sm.environment_overlay ? 0.08f : 0.04f;  // shiny scripts get a stronger lobe
+    bool textured = !sm.image.empty() && sm.image[0] != '$';
+    switch (sm.kind) {
+        case SurfaceMaterial::Kind::Opaque: m.kind = Material::Opaque; break;
+        case SurfaceMaterial::Kind::Cutout: m.kind = Material::Cutout; break;
+        case SurfaceMaterial::Kind::Additive: m.kind = Material::Additive; break;
+        case SurfaceMaterial::Kind::Translucent: m.kind = Material::Translucent; break;
+        case SurfaceMaterial::Kind::Hidden: m.kind = Material::Hidden; break;
+        case SurfaceMaterial::Kind::DefaultGrey:
+            m.kind = Material::Opaque;
+            m.base = default_texture_;
+            return m;
+    }
+    if (textured) m.base = texture(sm.image);
+    return m;
+}
+
+Expected<ShotCharacter*> ShotState::add_character(const std::string& name, const PlayerLoadOptions& options,
+                                                  int time_steps) {
+    auto pm = load_player(vfs_, shaders_, options, diags_);
+    if (!pm) return fail(pm.error().context("character '" + name + "'"));
+    auto c = std::make_unique<ShotCharacter>();
+    c->name = name;
+    c->model = std::move(*pm);
+    c->object_id = static_cast<uint32_t>(characters_.size());
+    const PlayerModel& model = c->model;
+    c->rig.parts.lower = &model.lower.model;
+    c->rig.parts.upper = &model.upper.model;
+    c->rig.parts.head = &model.head.model;
+    c->rig.parts.weapon = model.weapon ? &model.weapon->model : nullptr;
+    c->rig.parts.barrel = model.barrel ? &model.barrel->model : nullptr;
+    c->meshes = make_character_meshes(c->rig, time_steps, visible_surfaces(model));
+    for (SurfaceBinding& b : c->meshes.surfaces) {
+        const SurfaceMaterial& sm = player_part(model, b.part)->materials[b.surface];
+        Material mat = make_material(sm);
+        b.mesh->object_id = c->object_id;
+        b.mesh->material = static_cast<uint32_t>(scene_.materials.size());
+        if (mat.kind == Material::Cutout) {
+            AlphaMask::Func f = AlphaMask::Func::GE128;
+            if (sm.alpha_func == ShaderStage::AlphaFunc::GT0) f = AlphaMask::Func::GT0;
+            if (sm.alpha_func == ShaderStage::AlphaFunc::LT128) f = AlphaMask::Func::LT128;
+            b.mesh->alpha = alpha_mask(sm.alpha_image.empty() ? sm.image : sm.alpha_image, f);
+            if (!b.mesh->alpha) mat.kind = Material::Opaque;
+        }
+        scene_.materials.push_back(std::move(mat));
+    }
+    characters_.push_back(std::move(c));
+    return characters_.back().get();
+}
+
+ShotCharacter* ShotState::find_character(const std::string& name) {
+    for (auto& c : characters_)
+        if (c->name == name) return c.get();
+    return nullptr;
+}
+
+uint32_t ShotState::add_static_mesh(std::unique_ptr<TriangleMesh> mesh, Material material) {
+    uint32_t id = static_cast<uint32_t>(scene_.materials.size());
+    scene_.materials.push_back(std::move(material));
+    mesh->material = id;
+    static_meshes_.push_back(std::move(mesh));
+    return id;
+}
+
+void ShotState::add_ground(const GroundDesc& g) {
+    if (!g.enabled) return;
+    auto mesh = std::make_unique<TriangleMesh>();
+    float h = g.size * 0.5f;
+    mesh->allocate(4, 1, true);
+    const vec3 corners[4] = {{-h, g.height, -h}, {h, g.height, -h}, {h, g.height, h}, {-h, g.height, h}};
+    for (uint32_t i = 0; i < 4; ++i) {
+        mesh->set_position(0, i, corners[i]);
+        mesh->normals[0][i] = vec3(0, 1, 0);
+    }
+    mesh->indices = {0, 2, 1, 0, 3, 2};  // counter-clockwise seen from above (+Y)
+    mesh->object_id = 1000;
+    Material m;
+    m.base_factor = g.color;
+    m.roughness = 1.0f;
+    m.specular = 0.0f;
+    m.shadow_catcher = g.shadow_catcher;
+    add_static_mesh(std::move(mesh), m);
+}
+
+Expected<void> ShotState::build(BvhPolicy policy) {
+    MD3R_TRY(accel_, Accel::create(policy));
+    for (auto& c : characters_)
+        for (auto& b : c->meshes.surfaces) accel_->add_dynamic_mesh(*b.mesh);
+    for (auto& m : static_meshes_) accel_->add_static_mesh(*m);
+    scene_.accel = accel_.get();
+    return {};
+}
+
+Expected<void> ShotState::update(std::span<const double> times) {
+    for (auto& c : characters_) update_character_meshes(c->rig, times, c->meshes);
+    if (!accel_) return fail(Error("internal: ShotState::update before build"));
+    return accel_->commit_frame();
+}
+
+bool ShotState::character_bounds(vec3& lo, vec3& hi) const {
+    lo = vec3(1e30f);
+    hi = vec3(-1e30f);
+    bool any = false;
+    for (auto& c : characters_)
+        for (auto& b : c->meshes.surfaces)
+            for (uint32_t v = 0; v < b.mesh->num_vertices; ++v) {
+                vec3 p = b.mesh->position(0, v);
+                lo = glm::min(lo, p);
+                hi = glm::max(hi, p);
+                any = true;
+            }
+    return any;
+}
+
+}  // namespace md3r::cli

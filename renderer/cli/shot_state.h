@@ -1,0 +1,84 @@
+// renderer/cli/shot_state.h — the render-ready scene that persists across the frames of a job:
+// loaded characters with their per-frame meshes, static geometry (ground, props), materials,
+// textures and the accel. Each frame: set sample times → rewrite vertices → commit → render.
+//
+// This is composition (loaders → renderer data), not an algorithm: posing lives in renderer/anim,
+// BVH work in renderer/accel, shading in renderer/integrator.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "loaders/q3/player_model.h"
+#include "loaders/vfs/vfs.h"
+#include "renderer/anim/character_frame.h"
+#include "renderer/integrator/render_scene.h"
+#include "renderer/cli/player_rig.h"
+
+namespace md3r::cli {
+
+struct ShotCharacter {
+    std::string name;
+    PlayerModel model;
+    CharacterRig rig;
+    CharacterMeshes meshes;
+    uint32_t object_id = 0;
+};
+
+struct GroundDesc {
+    bool enabled = true;
+    float height = 0.0f;
+    float size = 50.0f;
+    vec3 color{0.5f};
+    bool shadow_catcher = false;
+};
+
+class ShotState {
+public:
+    explicit ShotState(Vfs vfs);
+
+    const Vfs& vfs() const { return vfs_; }
+    Diagnostics& diagnostics() { return diags_; }
+
+    // Loads a player and prepares its meshes with `time_steps` steps. The rig's timeline and
+    // placement are set by the caller through the returned character.
+    Expected<ShotCharacter*> add_character(const std::string& name, const PlayerLoadOptions& options, int time_steps);
+    ShotCharacter* find_character(const std::string& name);
+    const std::vector<std::unique_ptr<ShotCharacter>>& characters() const { return characters_; }
+
+    void add_ground(const GroundDesc& ground);
+    // A static triangle mesh with its material (props). Returns the material index.
+    uint32_t add_static_mesh(std::unique_ptr<TriangleMesh> mesh, Material material);
+
+    // Creates the accel and registers every mesh (call once after adding everything).
+    Expected<void> build(BvhPolicy policy);
+    // Poses every character at the sample times (ms, K of them) and commits the accel.
+    Expected<void> update(std::span<const double> sample_times_ms);
+
+    RenderScene& scene() { return scene_; }
+    const Accel* accel() const { return accel_.get(); }
+    // World-space bounds of every character at time step 0 (after update).
+    bool character_bounds(vec3& lo, vec3& hi) const;
+
+    // Texture of a virtual image path, decoded once (linear, MIP); grey default when it fails.
+    std::shared_ptr<const Texture> texture(const std::string& vpath);
+    const AlphaMask* alpha_mask(const std::string& vpath, AlphaMask::Func func);
+
+private:
+    Material make_material(const SurfaceMaterial& sm);
+
+    Vfs vfs_;
+    ShaderLibrary shaders_;
+    Diagnostics diags_, shader_diags_;
+    std::vector<std::unique_ptr<ShotCharacter>> characters_;
+    std::vector<std::unique_ptr<TriangleMesh>> static_meshes_;
+    std::map<std::string, std::shared_ptr<const Texture>> textures_;
+    std::map<std::string, std::unique_ptr<AlphaMask>> masks_;
+    std::shared_ptr<const Texture> default_texture_;
+    std::unique_ptr<Accel> accel_;
+    RenderScene scene_;
+};
+
+}  // namespace md3r::cli

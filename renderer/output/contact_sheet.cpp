@@ -1,0 +1,159 @@
+// renderer/output/contact_sheet.cpp — reading frames (OIIO for 8-bit, read_exr for EXR), box-filtered
+// thumbnails, grid layout and a tiny 3x5 digit font for the labels.
+#include <OpenImageIO/Imath.h>  // must precede other OIIO headers
+
+#include "renderer/output/contact_sheet.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cctype>
+#include <optional>
+#include <string>
+
+#include "renderer/output/exr_writer.h"
+#include "renderer/output/preview_writer.h"
+
+namespace md3r {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kMaxInputSide = 16384;
+constexpr int kPad = 4;
+constexpr uint8_t kBackground = 24;
+
+struct Rgb8 {
+    int w = 0, h = 0;
+    std::vector<uint8_t> px;  // 3 per pixel
+};
+
+std::optional<Rgb8> load_rgb8(const fs::path& p) {
+    std::string ext = p.extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (ext == ".exr") {
+        auto fb = read_exr(p);
+        if (!fb) return std::nullopt;
+        int nch = 0;
+        auto px = preview_pixels(*fb, PreviewOptions{}, nch);
+        if (!px || nch != 3) return std::nullopt;
+        return Rgb8{fb->width, fb->height, std::move(*px)};
+    }
+    auto in = OIIO::ImageInput::open(p.string());
+    if (!in) {
+        (void)OIIO::geterror();
+        return std::nullopt;
+    }
+    const OIIO::ImageSpec spec = in->spec();
+    if (spec.width <= 0 || spec.height <= 0 || spec.width > kMaxInputSide || spec.height > kMaxInputSide ||
+        spec.nchannels <= 0) {
+        in->close();
+        return std::nullopt;
+    }
+    const int nch = std::min(spec.nchannels, 3);
+    std::vector<uint8_t> raw(static_cast<size_t>(spec.width) * spec.height * nch);
+    const bool ok = in->read_image(0, 0, 0, nch, OIIO::TypeDesc::UINT8, raw.data());
+    in->close();
+    (void)in->geterror();
+    if (!ok) return std::nullopt;
+    Rgb8 img{spec.width, spec.height, std::vector<uint8_t>(static_cast<size_t>(spec.width) * spec.height * 3)};
+    for (size_t i = 0, n = static_cast<size_t>(spec.width) * spec.height; i < n; ++i)
+        for (int c = 0; c < 3; ++c) img.px[3 * i + c] = raw[i * nch + (nch == 3 ? c : 0)];
+    return img;
+}
+
+// Area average of the source rectangle each thumbnail pixel covers (at least one source pixel).
+void draw_thumbnail(const Rgb8& src, std::vector<uint8_t>& sheet, int sheet_w, int x0, int y0, int tw, int th) {
+    for (int y = 0; y < th; ++y) {
+        const int sy0 = static_cast<int>(static_cast<int64_t>(y) * src.h / th);
+        const int sy1 = std::max(sy0 + 1, static_cast<int>(static_cast<int64_t>(y + 1) * src.h / th));
+        for (int x = 0; x < tw; ++x) {
+            const int sx0 = static_cast<int>(static_cast<int64_t>(x) * src.w / tw);
+            const int sx1 = std::max(sx0 + 1, static_cast<int>(static_cast<int64_t>(x + 1) * src.w / tw));
+            uint32_t sum[3] = {0, 0, 0};
+            uint32_t n = 0;
+            for (int sy = sy0; sy < sy1 && sy < src.h; ++sy)
+                for (int sx = sx0; sx < sx1 && sx < src.w; ++sx, ++n)
+                    for (int c = 0; c < 3; ++c) sum[c] += src.px[3 * (static_cast<size_t>(sy) * src.w + sx) + c];
+            uint8_t* d = sheet.data() + 3 * (static_cast<size_t>(y0 + y) * sheet_w + x0 + x);
+            for (int c = 0; c < 3; ++c) d[c] = static_cast<uint8_t>(n ? (sum[c] + n / 2) / n : 0);
+        }
+    }
+}
+
+// 3x5 glyphs, one row per entry, bit 2 = left column. Index 10 is '-'.
+constexpr uint8_t kGlyphs[11][5] = {
+    {7, 5, 5, 5, 7}, {2, 6, 2, 2, 7}, {7, 1, 7, 4, 7}, {7, 1, 7, 1, 7}, {5, 5, 7, 1, 1}, {7, 4, 7, 1, 7},
+    {7, 4, 7, 5, 7}, {7, 1, 1, 1, 1}, {7, 5, 7, 5, 7}, {7, 5, 7, 1, 7}, {0, 0, 7, 0, 0},
+};
+
+void fill_rect(std::vector<uint8_t>& sheet, int sheet_w, int sheet_h, int x0, int y0, int w, int h, uint8_t r,
+               uint8_t g, uint8_t b) {
+    for (int y = std::max(0, y0); y < std::min(sheet_h, y0 + h); ++y)
+        for (int x = std::max(0, x0); x < std::min(sheet_w, x0 + w); ++x) {
+            uint8_t* d = sheet.data() + 3 * (static_cast<size_t>(y) * sheet_w + x);
+            d[0] = r;
+            d[1] = g;
+            d[2] = b;
+        }
+}
+
+// White digits on a black box, bottom-left of the tile.
+void draw_label(std::vector<uint8_t>& sheet, int sheet_w, int sheet_h, int tile_x, int tile_y, int th, int scale,
+                int number) {
+    const std::string text = std::to_string(number);
+    const int char_w = 4 * scale;  // 3 columns + 1 spacing
+    const int box_w = static_cast<int>(text.size()) * char_w + scale;
+    const int box_h = 7 * scale;
+    const int bx = tile_x, by = tile_y + th - box_h;
+    fill_rect(sheet, sheet_w, sheet_h, bx, by, box_w, box_h, 0, 0, 0);
+    for (size_t i = 0; i < text.size(); ++i) {
+        const int g = text[i] == '-' ? 10 : text[i] - '0';
+        const int cx = bx + scale + static_cast<int>(i) * char_w, cy = by + scale;
+        for (int row = 0; row < 5; ++row)
+            for (int col = 0; col < 3; ++col)
+                if (kGlyphs[g][row] & (4 >> col))
+                    fill_rect(sheet, sheet_w, sheet_h, cx + col * scale, cy + row * scale, scale, scale, 255, 255, 255);
+    }
+}
+
+}  // namespace
+
+Expected<void> write_contact_sheet(const std::vector<std::pair<int, fs::path>>& frames, const fs::path& out_png,
+                                   int thumb_width, int columns) {
+    const SourceLoc loc{out_png.string()};
+    if (frames.empty()) return fail(loc, "contact sheet needs at least one frame");
+    if (thumb_width < 8 || thumb_width > 4096) return fail(loc, "thumbnail width must be in [8, 4096]");
+    if (columns < 1) return fail(loc, "contact sheet needs at least one column");
+    columns = std::min<int>(columns, static_cast<int>(frames.size()));
+
+    std::vector<std::optional<Rgb8>> images;
+    images.reserve(frames.size());
+    int th = 0;
+    for (const auto& f : frames) {
+        images.push_back(load_rgb8(f.second));
+        if (!th && images.back())
+            th = std::max(1, static_cast<int>((static_cast<int64_t>(thumb_width) * images.back()->h +
+                                               images.back()->w / 2) / images.back()->w));
+    }
+    if (!th) return fail(loc, "none of the " + std::to_string(frames.size()) + " frames could be read");
+    th = std::min(th, 4 * thumb_width);
+
+    const int rows = static_cast<int>((frames.size() + columns - 1) / columns);
+    const int64_t sw = static_cast<int64_t>(columns) * (thumb_width + kPad) + kPad;
+    const int64_t sh = static_cast<int64_t>(rows) * (th + kPad) + kPad;
+    if (sw > 32768 || sh > 32768 || sw * sh > (int64_t{1} << 28)) return fail(loc, "contact sheet would be too large");
+    const int W = static_cast<int>(sw), H = static_cast<int>(sh);
+    std::vector<uint8_t> sheet(static_cast<size_t>(W) * H * 3, kBackground);
+    const int scale = std::max(1, thumb_width / 80);
+    for (size_t i = 0; i < frames.size(); ++i) {
+        const int x0 = kPad + static_cast<int>(i % columns) * (thumb_width + kPad);
+        const int y0 = kPad + static_cast<int>(i / columns) * (th + kPad);
+        if (images[i]) draw_thumbnail(*images[i], sheet, W, x0, y0, thumb_width, th);
+        else fill_rect(sheet, W, H, x0, y0, thumb_width, th, 96, 0, 0);
+        draw_label(sheet, W, H, x0, y0, th, scale, frames[i].first);
+    }
+    return write_8bit_image(sheet, W, H, 3, out_png);
+}
+
+}  // namespace md3r

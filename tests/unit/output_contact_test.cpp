@@ -1,0 +1,70 @@
+// tests/unit/output_contact_test.cpp — contact sheet layout, thumbnails, labels and missing frames.
+#include <OpenImageIO/Imath.h>
+
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include "renderer/output/contact_sheet.h"
+#include "renderer/output/exr_writer.h"
+#include "renderer/output/preview_writer.h"
+#include "tests/support/test_data.h"
+
+namespace md3r {
+namespace {
+
+FrameImage solid(int w, int h, vec3 c) {
+    FrameImage fb;
+    fb.width = w;
+    fb.height = h;
+    const size_t n = static_cast<size_t>(w) * h;
+    fb.channels.push_back({"R", true, std::vector<float>(n, c.r)});
+    fb.channels.push_back({"G", true, std::vector<float>(n, c.g)});
+    fb.channels.push_back({"B", true, std::vector<float>(n, c.b)});
+    return fb;
+}
+
+TEST(OutputContactSheet, GridOfThumbnailsWithLabelsAndMissingTiles) {
+    const auto dir = test::scratch_dir("output_contact");
+    ASSERT_TRUE(write_preview(solid(40, 20, vec3(1, 0, 0)), dir / "f7.png").ok());
+    ASSERT_TRUE(write_preview(solid(40, 20, vec3(0, 1, 0)), dir / "f8.png").ok());
+    ASSERT_TRUE(write_exr(solid(40, 20, vec3(0, 0, 1)), dir / "f9.exr").ok());
+    std::vector<std::pair<int, std::filesystem::path>> frames = {
+        {7, dir / "f7.png"}, {8, dir / "f8.png"}, {9, dir / "f9.exr"}, {10, dir / "missing.png"}};
+    auto r = write_contact_sheet(frames, dir / "sheet.png", 20, 2);
+    ASSERT_TRUE(r.ok()) << r.error().str();
+
+    auto in = OIIO::ImageInput::open((dir / "sheet.png").string());
+    ASSERT_TRUE(in);
+    const int W = in->spec().width, H = in->spec().height;
+    EXPECT_EQ(W, 2 * (20 + 4) + 4);
+    EXPECT_EQ(H, 2 * (10 + 4) + 4);  // thumbnails keep the 2:1 aspect
+    std::vector<uint8_t> px(static_cast<size_t>(W) * H * 3);
+    ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, px.data()));
+    in->close();
+    auto at = [&](int x, int y) {
+        const uint8_t* p = px.data() + 3 * (static_cast<size_t>(y) * W + x);
+        return std::array<int, 3>{p[0], p[1], p[2]};
+    };
+    EXPECT_EQ(at(23, 4), (std::array<int, 3>{255, 0, 0}));   // tile 0 top-right: red
+    EXPECT_EQ(at(47, 4), (std::array<int, 3>{0, 255, 0}));   // tile 1: green
+    EXPECT_EQ(at(23, 18), (std::array<int, 3>{0, 0, 255}));  // tile 2 (from EXR): blue
+    EXPECT_EQ(at(47, 18), (std::array<int, 3>{96, 0, 0}));   // tile 3: missing frame
+    EXPECT_EQ(at(0, 0), (std::array<int, 3>{24, 24, 24}));   // padding
+    // Label of frame 7 at the bottom-left of tile 0 (box from y = 4 + 10 - 7): black box, white '7'.
+    EXPECT_EQ(at(4, 7), (std::array<int, 3>{0, 0, 0}));
+    EXPECT_EQ(at(5, 8), (std::array<int, 3>{255, 255, 255}));  // glyph 7, top row
+    EXPECT_EQ(at(7, 9), (std::array<int, 3>{255, 255, 255}));  // glyph 7, right column
+    EXPECT_EQ(at(5, 9), (std::array<int, 3>{0, 0, 0}));        // glyph 7, empty left column
+    // Label "10" of the missing tile: '1' then '0' (its left column is set in every row).
+    EXPECT_EQ(at(28 + 5, 18 + 4), (std::array<int, 3>{255, 255, 255}));
+}
+
+TEST(OutputContactSheet, FailsWhenNothingIsReadable) {
+    const auto dir = test::scratch_dir("output_contact_none");
+    EXPECT_FALSE(write_contact_sheet({{1, dir / "a.png"}}, dir / "s.png", 32, 4).ok());
+    EXPECT_FALSE(write_contact_sheet({}, dir / "s.png", 32, 4).ok());
+    EXPECT_FALSE(std::filesystem::exists(dir / "s.png"));
+}
+
+}  // namespace
+}  // namespace md3r
