@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "loaders/scene/scene_parser.h"
 #include "loaders/scene/suggest.h"
 
 namespace md3r::scene_detail {
@@ -278,9 +279,18 @@ void TableReader::finish(std::string_view unused_why) {
                                   (unused_why.empty() ? std::string("here") : std::string(unused_why)));
             continue;
         }
-        std::string msg = path_.empty() ? "unknown section '" + name + "'"
-                                        : "unknown key '" + name + "' in " + display_;
-        if (auto s = closest_name(name, known)) {
+        std::string msg = !path_.empty()                  ? "unknown key '" + name + "' in " + display_
+                          : v.is_table() || v.is_array() ? "unknown section '" + name + "'"
+                                                         : "unknown key '" + name + "' at the top level";
+        std::string owner;  // a top-level key that belongs in a section: "spp" -> render.spp
+        if (path_.empty())
+            for (const auto& spec : scene_key_specs())
+                if (owner.empty() && spec.key.size() > name.size() &&
+                    spec.key.compare(spec.key.size() - name.size() - 1, std::string::npos, "." + name) == 0)
+                    owner = spec.key;
+        if (!owner.empty()) {
+            msg += " (did you mean '" + name + "' in [" + owner.substr(0, owner.size() - name.size() - 1) + "]?)";
+        } else if (auto s = closest_name(name, known)) {
             msg += " (did you mean '" + *s + "'?)";
         } else {
             std::string list;

@@ -23,7 +23,7 @@ std::map<std::string, DocRow> doc_rows() {
     std::ifstream f(std::string(MD3R_SOURCE_DIR) + "/docs/scene-format.md");
     EXPECT_TRUE(f.good()) << "docs/scene-format.md missing";
     std::map<std::string, DocRow> rows;
-    const std::regex row(R"(^\| `([a-z_.]+)` \| ([^|]*) \| ([^|]*) \|)");
+    const std::regex row(R"(^\| `([a-z0-9_.]+)` \| ([^|]*) \| ([^|]*) \|)");
     std::string line;
     while (std::getline(f, line)) {
         std::smatch m;

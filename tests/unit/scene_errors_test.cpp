@@ -38,6 +38,8 @@ std::vector<BrokenCase> broken_cases() {
         {"unknown key without suggestion", "[ground]\nzzzzzz = 1\n" + kCam,
          "shot.toml:2:1: unknown key 'zzzzzz' in [ground] (valid keys: enabled, height, size, color, shadow_catcher)"},
         {"unknown section", "[rendr]\nspp = 1\n" + kCam, "shot.toml:1:2: unknown section 'rendr' (did you mean 'render'?)"},
+        {"section key at the top level", "spp = 4\n" + kCam,
+         "shot.toml:1:1: unknown key 'spp' at the top level (did you mean 'spp' in [render]?)"},
         {"type error", "[render]\nspp = \"many\"\n" + kCam, "shot.toml:2:7: render.spp: expected an integer, got a string"},
         {"float for integer", "[render]\nspp = 16.5\n" + kCam,
          "shot.toml:2:7: render.spp: expected an integer, got a floating-point number"},

@@ -177,7 +177,7 @@ TEST(SceneValid, FullSceneParsesToTheWrittenValues) {
     EXPECT_EQ(c.keys[0].look_at.kind, SceneTarget::Kind::Tag);
     EXPECT_EQ(c.keys[0].look_at.character, "sergei");
     EXPECT_EQ(c.keys[0].look_at.tag, "tag_head");
-    EXPECT_EQ(c.keys[0].look_at.loc.str(), "shot.toml:43:13");
+    EXPECT_EQ(c.keys[0].look_at.loc.str(), "shot.toml:35:13");
     EXPECT_FALSE(c.keys[0].fov_deg.has_value());
     EXPECT_DOUBLE_EQ(c.keys[1].frame, 57.5);
     EXPECT_EQ(c.keys[1].look_at.kind, SceneTarget::Kind::Point);
@@ -192,7 +192,7 @@ TEST(SceneValid, FullSceneParsesToTheWrittenValues) {
     ASSERT_EQ(s.characters.size(), 2u);
     const SceneCharacter& a = s.characters[0];
     EXPECT_EQ(a.name, "sergei");
-    EXPECT_EQ(a.loc.str(), "shot.toml:60:1");
+    EXPECT_EQ(a.loc.str(), "shot.toml:47:1");
     EXPECT_EQ(a.skin, "blue");
     EXPECT_EQ(a.team, "blue");
     EXPECT_EQ(a.weapon, "machinegun");
@@ -205,7 +205,7 @@ TEST(SceneValid, FullSceneParsesToTheWrittenValues) {
     // Sorted by time: at = 0.5 s comes before at_frame 36 (= 1.2 s at 30 fps).
     EXPECT_DOUBLE_EQ(a.tracks[0].at_seconds, 0.5);
     EXPECT_EQ(a.tracks[0].legs->name, "LEGS_RUN");
-    EXPECT_EQ(a.tracks[0].legs->loc.str(), "shot.toml:76:10");
+    EXPECT_EQ(a.tracks[0].legs->loc.str(), "shot.toml:63:10");
     EXPECT_EQ(a.tracks[0].torso->name, "TORSO_ATTACK");
     EXPECT_FLOAT_EQ(a.tracks[0].speed, 1.5f);
     EXPECT_TRUE(a.tracks[1].from_frame);
