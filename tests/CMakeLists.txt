@@ -48,3 +48,7 @@ if(TARGET test_cli)
   add_dependencies(test_cli md3render)
   target_compile_definitions(test_cli PRIVATE MD3R_EXE="$<TARGET_FILE:md3render>")
 endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/farm/CMakeLists.txt)
+  add_subdirectory(farm)
+endif()

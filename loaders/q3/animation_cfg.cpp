@@ -2,6 +2,7 @@
 // animation.cfg checks of (i), and the frame-range check against lower/upper.md3.
 #include "loaders/q3/animation_cfg.h"
 
+#include <cfloat>
 #include <climits>
 #include <cmath>
 #include <cstdlib>
@@ -163,6 +164,9 @@ Expected<AnimationSet> parse_animation_cfg(std::string_view text, std::string_vi
         double fps = atof_q3(vals[2]);
         SourceLoc rec = SourceLoc::at_line(file, a.line);
         if (!std::isfinite(fps)) return fail(rec, "animation " + name_of(i) + ": fps '" + vals[2] + "' is not finite");
+        // Animation::fps is a float (like the engine's): a value beyond FLT_MAX would be stored as inf.
+        if (std::fabs(fps) > static_cast<double>(FLT_MAX))
+            return fail(rec, "animation " + name_of(i) + ": fps '" + vals[2] + "' is too large for a float");
         if (fps == 0.0) {
             diags.warn(rec, "animation " + name_of(i) + ": fps 0 (the engine uses 1)");
             fps = 1.0;

@@ -268,7 +268,13 @@ void ShaderLibrary::add_script(std::string_view text, std::string_view file_name
         pending.push_back({name.text, SourceLoc::at_line(file, name.line, name.column), body_start.limited(top.pos() - 1)});
     }
     // Pass 2: parse each shader body.
-    for (auto& p : pending) {
+    for (size_t i = 0; i < pending.size(); ++i) {
+        Pending& p = pending[i];
+        if (defs_.size() >= kMaxShaderDefs) {
+            diags.warn(p.where, "shader library is full (" + std::to_string(kMaxShaderDefs) + " definitions): '" + p.name +
+                                    "' and " + std::to_string(pending.size() - i - 1) + " later definitions ignored");
+            break;
+        }
         auto def = std::make_unique<ShaderDef>();
         def->name = p.name;
         def->where = p.where;

@@ -45,11 +45,15 @@ struct ShaderDef {
     SourceLoc where;   // file and line of the name
 };
 
+// Most definitions a library keeps (the engine's MAX_SHADERS): later ones are dropped with a warning,
+// so a hostile script cannot grow the library without bound.
+inline constexpr size_t kMaxShaderDefs = 16384;
+
 class ShaderLibrary {
 public:
     // Parse one script. A file whose top-level structure is not "name { balanced }" is ignored as a
     // whole with a warning, like ScanAndLoadShaderFiles. Names already defined keep their first
-    // definition (info).
+    // definition (info). Beyond kMaxShaderDefs definitions the rest is dropped (one warning per file).
     void add_script(std::string_view text, std::string_view file_name, Diagnostics& diags);
     // Case-insensitive lookup of a name without image extension ("models/players/sergei/body").
     const ShaderDef* find(std::string_view name_without_ext) const;

@@ -187,6 +187,9 @@ void parse_camera(TableReader& r, const SceneDesc& scene, SceneCamera& out) {
         if (!a || !a->is_array_of_tables() || a->empty()) {
             ctx.error(ctx.loc(*n), "camera.key: expected one or more [[camera.key]] tables, got " +
                                        (a && a->empty() ? std::string("an empty array") : type_phrase(*n)));
+        } else if (a->size() > kMaxArrayTables) {
+            ctx.error(ctx.loc(*n), "camera.key: " + std::to_string(a->size()) +
+                                       " [[camera.key]] tables, more than the limit of " + std::to_string(kMaxArrayTables));
         } else {
             for (size_t i = 0; i < a->size(); ++i) {
                 TableReader kr(*(*a)[i].as_table(), "camera.key", "[[camera.key]]", ctx);

@@ -77,6 +77,10 @@ void parse_character(TableReader& r, double fps, SceneCharacter& out) {
         const auto* a = n->as_array();
         if (!a || !a->is_array_of_tables()) {
             ctx.error(ctx.loc(*n), "character.track: expected [[character.track]] tables, got " + type_phrase(*n));
+        } else if (a->size() > kMaxArrayTables) {
+            ctx.error(ctx.loc(*n), "character.track: " + std::to_string(a->size()) +
+                                       " [[character.track]] tables, more than the limit of " +
+                                       std::to_string(kMaxArrayTables));
         } else {
             for (size_t i = 0; i < a->size(); ++i) {
                 TableReader tr(*(*a)[i].as_table(), "character.track", "[[character.track]]", ctx);

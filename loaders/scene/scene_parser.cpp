@@ -35,6 +35,11 @@ std::vector<const toml::table*> array_section(TableReader& top, const char* name
                                                (a ? std::string("an array of values") : type_phrase(*n)));
         return out;
     }
+    if (a->size() > kMaxArrayTables) {
+        top.ctx().error(top.ctx().loc(*n), std::string(name) + ": " + std::to_string(a->size()) + " [[" + name +
+                                               "]] tables, more than the limit of " + std::to_string(kMaxArrayTables));
+        return out;
+    }
     for (const auto& e : *a) out.push_back(e.as_table());
     return out;
 }

@@ -23,6 +23,9 @@
 namespace md3r::scene_detail {
 
 inline constexpr size_t kMaxErrors = 200;
+// Most tables one array may hold ([[character]], [[light]], [[prop]], [[material]], [[camera.key]],
+// [[character.track]]): more is an error, so a hostile file cannot make the parser quadratic or huge.
+inline constexpr size_t kMaxArrayTables = 4096;
 
 struct ParseCtx {
     std::string file;

@@ -44,6 +44,8 @@ FrameBlend evaluate_animation(const AnimPlay& play, double t_ms, std::optional<i
     b.frame_a = anim_sequence_frame(a, k - 1);
     b.frame_b = anim_sequence_frame(a, k);
     b.alpha = static_cast<float>(std::clamp((e - static_cast<double>(k - 1) * lerp) / lerp, 0.0, 1.0));
+    b.frame_before = k >= 2 ? anim_sequence_frame(a, k - 2) : b.frame_a;
+    b.frame_after = anim_sequence_frame(a, k + 1);
     return b;
 }
 

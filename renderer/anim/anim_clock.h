@@ -19,7 +19,13 @@ struct FrameBlend {
     int frame_a = 0;
     int frame_b = 0;
     float alpha = 0.0f;  // weight of frame_b (the engine's 1 - backlerp)
-    bool operator==(const FrameBlend&) const = default;
+    // The sequence's neighbours (frame before frame_a, after frame_b) for cubic interpolation;
+    // -1 = same as frame_a / frame_b. Not part of equality.
+    int frame_before = -1;
+    int frame_after = -1;
+    bool operator==(const FrameBlend& o) const {
+        return frame_a == o.frame_a && frame_b == o.frame_b && alpha == o.alpha;
+    }
 };
 
 // The timing fields of one animation.cfg record (after the legs skip), see loaders/q3.

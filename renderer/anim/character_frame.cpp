@@ -62,7 +62,7 @@ void update_character_meshes(const CharacterRig& rig, std::span<const double> ti
             const Md3Model* m = part_model(rig.parts, b.part);
             if (!m || !pp.present) continue;
             mat4 to_world = world * orientation_matrix(pp.orient);
-            write_surface_vertices(m->surfaces[b.surface], pp.blend, to_world, k, *b.mesh);
+            write_surface_vertices(m->surfaces[b.surface], pp.blend, to_world, k, *b.mesh, rig.cubic);
         }
     }
 }

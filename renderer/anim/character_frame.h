@@ -22,6 +22,7 @@ struct CharacterRig {
     // Optional placement per time (turntables that spin the character); overrides `placement`.
     std::function<CharacterPlacement(double t_ms)> placement_at;
     bool head_animates = false;
+    bool cubic = false;  // Catmull-Rom across four MD3 keyframes instead of the engine's lerp
 };
 
 struct SurfaceBinding {

@@ -23,18 +23,28 @@ void init_surface_mesh(const Md3Surface& surface, int time_steps, TriangleMesh& 
 }
 
 void write_surface_vertices(const Md3Surface& s, const FrameBlend& blend, const mat4& to_world, int step,
-                            TriangleMesh& mesh) {
+                            TriangleMesh& mesh, bool cubic) {
     const int n = s.num_verts;
     if (n == 0 || s.num_frames == 0) return;
     const int fa = std::clamp(blend.frame_a, 0, s.num_frames - 1);
     const int fb = std::clamp(blend.frame_b, 0, s.num_frames - 1);
     const float w = blend.alpha;
+    const int f0 = std::clamp(blend.frame_before < 0 ? fa : blend.frame_before, 0, s.num_frames - 1);
+    const int f3 = std::clamp(blend.frame_after < 0 ? fb : blend.frame_after, 0, s.num_frames - 1);
+    const bool spline = cubic && w != 0.0f && fa != fb;
+    const float w2 = w * w, w3 = w2 * w;
+    // Uniform Catmull-Rom weights of p0..p3 at w.
+    const float c0 = 0.5f * (-w3 + 2.0f * w2 - w), c1 = 0.5f * (3.0f * w3 - 5.0f * w2 + 2.0f);
+    const float c2 = 0.5f * (-3.0f * w3 + 4.0f * w2 + w), c3 = 0.5f * (w3 - w2);
     const mat3 normal_m = glm::transpose(glm::inverse(mat3(to_world)));
     std::vector<vec3>* normals = step < static_cast<int>(mesh.normals.size()) ? &mesh.normals[step] : nullptr;
     for (int v = 0; v < n; ++v) {
         vec3 p = s.position(fa, v);
         vec3 nrm = s.normal(fa, v);
-        if (w != 0.0f && fa != fb) {
+        if (spline) {
+            p = c0 * s.position(f0, v) + c1 * p + c2 * s.position(fb, v) + c3 * s.position(f3, v);
+            nrm = nrm * (1.0f - w) + s.normal(fb, v) * w;
+        } else if (w != 0.0f && fa != fb) {
             p = p * (1.0f - w) + s.position(fb, v) * w;
             nrm = nrm * (1.0f - w) + s.normal(fb, v) * w;
         }

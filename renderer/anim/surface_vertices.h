@@ -16,7 +16,9 @@ void init_surface_mesh(const Md3Surface& surface, int time_steps, TriangleMesh& 
 
 // Lerp positions (×1/64) and decoded normals between the blend's frames (like the engine:
 // p = a·(1-α) + b·α; normals lerped then renormalised), transform by `to_world`, store as step k.
+// With `cubic`, positions follow a uniform Catmull-Rom spline through the sequence's four frames
+// (before, a, b, after), which passes exactly through every keyframe (for slow motion).
 void write_surface_vertices(const Md3Surface& surface, const FrameBlend& blend, const mat4& to_world, int step,
-                            TriangleMesh& mesh);
+                            TriangleMesh& mesh, bool cubic = false);
 
 }  // namespace md3r

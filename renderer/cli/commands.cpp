@@ -16,6 +16,10 @@ int run(int argc, char** argv) {
     add_info_command(app, commands);
     add_export_command(app, commands);
     add_preview_command(app, commands);
+    add_render_command(app, commands);
+    add_submit_command(app, commands);
+    add_farm_status_command(app, commands);
+    add_contact_sheet_command(app, commands);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -13,7 +13,7 @@ Expected<void> write_frame_outputs(const FrameImage& image, const FrameOutputs& 
     if (!out.preview.empty()) {
         PreviewOptions p;
         p.exposure = out.exposure;
-        p.keep_alpha = false;
+        p.keep_alpha = out.keep_alpha;
         if (auto r = write_preview(image, out.preview, p); !r) return fail(r.error());
     }
     return {};

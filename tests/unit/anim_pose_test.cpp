@@ -139,3 +139,39 @@ TEST(SurfaceVertices, LerpsPositionsAndNormalsThenTransforms) {
     expect_vec(mesh.position(1, 1), vec3(1, 0, 6));  // x = 64/64, z = lerp(0, 2) + 5
     expect_vec(mesh.normals[1][0], glm::normalize(vec3(0.5f, 0, 0.5f)));
 }
+
+TEST(SurfaceVertices, CubicInterpolationHitsKeyframesExactlyAndCurvesBetween) {
+    Md3Surface s;
+    s.num_frames = 4;
+    s.num_verts = 1;
+    s.triangles = {};
+    // x = 0, 1, 4, 9 units (a parabola in time): linear lerp cuts the corner, Catmull-Rom does not.
+    s.xyz = {{{0, 0, 0}}, {{64, 0, 0}}, {{256, 0, 0}}, {{576, 0, 0}}};
+    s.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+    TriangleMesh mesh;
+    init_surface_mesh(s, 1, mesh);
+    auto x_at = [&](float alpha, bool cubic) {
+        FrameBlend b{1, 2, alpha};
+        b.frame_before = 0;
+        b.frame_after = 3;
+        write_surface_vertices(s, b, mat4(1.0f), 0, mesh, cubic);
+        return mesh.position(0, 0).x;
+    };
+    EXPECT_FLOAT_EQ(x_at(0.0f, true), 1.0f);
+    EXPECT_FLOAT_EQ(x_at(1.0f, true), 4.0f);
+    EXPECT_FLOAT_EQ(x_at(0.5f, false), 2.5f);
+    // Uniform Catmull-Rom of a parabola at the midpoint: exactly 2.25 = 1.5^2.
+    EXPECT_NEAR(x_at(0.5f, true), 2.25f, 1e-5f);
+}
+
+TEST(AnimClock, BlendCarriesSequenceNeighboursForCubic) {
+    AnimTiming t;
+    t.first_frame = 10;
+    t.num_frames = 5;
+    t.loop_frames = 5;
+    t.frame_lerp_ms = 100;
+    t.initial_lerp_ms = 100;
+    FrameBlend b = evaluate_animation({t, 0.0, 1.0}, 550.0, std::nullopt);  // 14 -> 10 (wrap)
+    EXPECT_EQ(b.frame_before, 13);
+    EXPECT_EQ(b.frame_after, 11);
+}

@@ -1,0 +1,332 @@
+// renderer/farm/batch_runner.cpp — the batch frame loop (see batch_runner.h for the contract).
+#include "renderer/farm/batch_runner.h"
+
+#include <signal.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+#include "renderer/farm/farm_env.h"
+#include "renderer/output/atomic_file.h"
+
+namespace md3r {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::atomic<bool>* g_cancel = nullptr;
+volatile sig_atomic_t g_signal = 0;
+
+extern "C" void on_stop_signal(int sig) {
+    if (g_signal != 0) _exit(128 + sig);  // second signal: stop now (atomic writes leave no partial frame)
+    g_signal = sig;
+    if (g_cancel) g_cancel->store(true);
+}
+
+// Installs SIGINT/SIGTERM handlers for the lifetime of the object.
+class SignalScope {
+public:
+    SignalScope(bool install, std::atomic<bool>* flag) : installed_(install) {
+        g_signal = 0;
+        g_cancel = flag;
+        if (!installed_) return;
+        struct sigaction sa {};
+        sa.sa_handler = on_stop_signal;
+        sigemptyset(&sa.sa_mask);
+        sigaction(SIGINT, &sa, &old_int_);
+        sigaction(SIGTERM, &sa, &old_term_);
+    }
+    ~SignalScope() {
+        if (installed_) {
+            sigaction(SIGINT, &old_int_, nullptr);
+            sigaction(SIGTERM, &old_term_, nullptr);
+        }
+        g_cancel = nullptr;
+    }
+    SignalScope(const SignalScope&) = delete;
+    SignalScope& operator=(const SignalScope&) = delete;
+
+private:
+    bool installed_;
+    struct sigaction old_int_ {}, old_term_ {};
+};
+
+std::string json_escape(const std::string& s) {
+    std::string o;
+    for (unsigned char c : s) {
+        if (c == '"' || c == '\\') {
+            o += '\\';
+            o += static_cast<char>(c);
+        } else if (c < 0x20) {
+            char b[8];
+            std::snprintf(b, sizeof b, "\\u%04x", c);
+            o += b;
+        } else {
+            o += static_cast<char>(c);
+        }
+    }
+    return o;
+}
+
+std::string fixed(double v, int digits) {
+    if (!std::isfinite(v)) v = 0.0;
+    char b[64];
+    std::snprintf(b, sizeof b, "%.*f", digits, v);
+    return b;
+}
+
+bool all_exist(const std::vector<fs::path>& paths) {
+    if (paths.empty()) return false;
+    std::error_code ec;
+    for (const auto& p : paths)
+        if (!fs::is_regular_file(p, ec)) return false;
+    return true;
+}
+
+// "" when every output folder exists (or was created) and is writable, else the reason; *err_no set.
+std::string check_output_dirs(const std::vector<fs::path>& outs, int* err_no) {
+    std::set<fs::path> dirs;
+    for (const auto& p : outs) dirs.insert(p.has_parent_path() ? p.parent_path() : fs::path("."));
+    for (const auto& d : dirs) {
+        std::error_code ec;
+        fs::create_directories(d, ec);
+        if (ec) {
+            *err_no = ec.value();
+            return "cannot create output directory " + d.string() + ": " + ec.message();
+        }
+        if (::access(d.c_str(), W_OK | X_OK) != 0) {
+            *err_no = errno;
+            return "output directory " + d.string() + " is not writable: " + std::strerror(errno);
+        }
+    }
+    return {};
+}
+
+}  // namespace
+
+Error transient_error(Error e) {
+    if (e.message.rfind(kTransientPrefix, 0) != 0) e.message = kTransientPrefix + e.message;
+    return e;
+}
+
+bool is_transient_errno(int e) { return e == EACCES || e == EPERM || e == ENOSPC || e == EDQUOT || e == EROFS; }
+
+bool is_transient_error(const Error& e) {
+    if (e.message.rfind("transient:", 0) == 0) return true;
+    for (int code : {EACCES, ENOSPC, EDQUOT, EROFS})
+        if (e.message.find(std::strerror(code)) != std::string::npos) return true;
+    return false;
+}
+
+double peak_rss_mb() {
+    struct rusage ru {};
+    if (getrusage(RUSAGE_SELF, &ru) != 0) return 0.0;
+    return static_cast<double>(ru.ru_maxrss) / 1024.0;  // Linux: KiB
+}
+
+std::string frame_stats_json(int frame, double seconds, const FrameJobResult& r, double rss_mb, const std::string& host,
+                             int exit_status, const std::string& error) {
+    std::ostringstream o;
+    o << "{\"frame\": " << frame << ", \"seconds\": " << fixed(seconds, 4) << ", \"render_seconds\": " << fixed(r.seconds, 4)
+      << ", \"spp\": " << r.spp << ", \"rays\": " << r.rays << ", \"mrays_per_s\": " << fixed(r.mrays_per_s, 3)
+      << ", \"peak_rss_mb\": " << fixed(rss_mb, 1) << ", \"host\": \"" << json_escape(host) << "\", \"exit\": " << exit_status;
+    if (!error.empty()) o << ", \"error\": \"" << json_escape(error) << "\"";
+    o << "}\n";
+    return o.str();
+}
+
+int run_batch(const BatchOptions& opt, const FrameRenderFn& render) {
+    using clock = std::chrono::steady_clock;
+    std::ostream& log = opt.log ? *opt.log : std::cout;
+    std::ostream& err = opt.err ? *opt.err : std::cerr;
+    const bool tty = ::isatty(STDOUT_FILENO) == 1;
+    const bool progress_lines = opt.progress_lines.value_or(!tty);
+    const bool progress_bar = opt.progress_bar.value_or(tty);
+    const std::string host = opt.host.empty() ? host_name() : opt.host;
+    std::atomic<bool> own_cancel{false};
+    std::atomic<bool>* cancel = opt.cancel ? opt.cancel : &own_cancel;
+    SignalScope signals(opt.install_signal_handlers, cancel);
+
+    BatchSummary sum;
+    const size_t total = opt.frames.size();
+    auto outputs = [&](int f) { return opt.outputs_of ? opt.outputs_of(f) : std::vector<fs::path>{}; };
+
+    // Stale temp files of dead writers in every output folder.
+    if (opt.clean_stale_temps) {
+        std::set<fs::path> dirs;
+        for (int f : opt.frames)
+            for (const auto& p : outputs(f)) dirs.insert(p.has_parent_path() ? p.parent_path() : fs::path("."));
+        for (const auto& d : dirs) {
+            std::error_code ec;
+            if (!fs::is_directory(d, ec)) continue;
+            if (size_t n = clean_stale_temp_files(d, "*"))
+                log << "removed " << n << " stale temp file" << (n == 1 ? "" : "s") << " in " << d.string() << std::endl;
+        }
+    }
+
+    size_t done = 0;
+    int last_pct = -1;
+    auto clear_bar = [&] {
+        if (progress_bar) log << "\r\033[K";
+    };
+    auto report_progress = [&] {
+        const int pct = total == 0 ? 100 : static_cast<int>(done * 100 / total);
+        if (progress_lines && pct != last_pct) {
+            log << "Progress: " << pct << "%" << std::endl;
+            log << "ALF_PROGRESS " << pct << "%" << std::endl;
+        }
+        if (progress_bar) {
+            const int width = 30, fill = pct * width / 100;
+            log << "\r[" << std::string(fill, '=') << std::string(width - fill, ' ') << "] " << done << "/" << total << " frames "
+                << pct << "%" << std::flush;
+        }
+        last_pct = pct;
+    };
+    auto write_sidecar = [&](const std::vector<fs::path>& outs, int frame, double secs, const FrameJobResult& r, int status,
+                             const std::string& msg) {
+        if (!opt.stats_sidecar || outs.empty()) return;
+        fs::path side = outs[0];
+        side += ".json";
+        const std::string text = frame_stats_json(frame, secs, r, peak_rss_mb(), host, status, msg);
+        auto w = write_file_atomic(side, [&](const fs::path& tmp) -> Expected<void> {
+            FILE* f = std::fopen(tmp.c_str(), "wb");
+            if (!f) return fail(SourceLoc{tmp.string()}, std::strerror(errno));
+            const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+            if (std::fclose(f) != 0 || !ok) return fail(SourceLoc{tmp.string()}, "write failed");
+            return {};
+        });
+        if (!w) err << "md3render: frame " << frame << ": stats sidecar: " << w.error().str() << std::endl;
+    };
+
+    report_progress();
+    const auto batch_start = clock::now();
+    double render_secs = 0.0;
+    uint64_t rays = 0;
+    bool hard_failure = false, transient = false, cancelled = false;
+
+    for (size_t idx = 0; idx < total; ++idx) {
+        const int frame = opt.frames[idx];
+        FrameOutcome oc;
+        oc.frame = frame;
+        if (cancel->load()) {
+            cancelled = true;
+            break;
+        }
+        const auto outs = outputs(frame);
+        const std::string main_out = outs.empty() ? std::string("-") : outs[0].string();
+        std::string count = "(";
+        count += std::to_string(idx + 1);
+        count += '/';
+        count += std::to_string(total);
+        count += ')';
+        if (opt.skip_existing && all_exist(outs)) {
+            clear_bar();
+            log << "frame " << frame << " skipped, exists " << count << ": " << main_out << std::endl;
+            oc.state = FrameOutcome::State::Skipped;
+            ++sum.skipped;
+            sum.frames.push_back(oc);
+            ++done;
+            report_progress();
+            continue;
+        }
+        if (opt.check_writable && !outs.empty()) {
+            int e = 0;
+            std::string why = check_output_dirs(outs, &e);
+            if (!why.empty()) {
+                const bool tr = is_transient_errno(e);
+                clear_bar();
+                err << "md3render: frame " << frame << " FAILED" << (tr ? " (transient)" : "") << ": " << why << std::endl;
+                oc.state = tr ? FrameOutcome::State::Transient : FrameOutcome::State::Failed;
+                oc.error = why;
+                (tr ? transient : hard_failure) = true;
+                ++sum.failed;
+                sum.frames.push_back(oc);
+                ++done;
+                report_progress();
+                if (!opt.keep_going) break;
+                continue;
+            }
+        }
+        clear_bar();
+        log << "frame " << frame << " start " << count << std::endl;
+        const auto t0 = clock::now();
+        Expected<FrameJobResult> r = [&]() -> Expected<FrameJobResult> {
+            try {
+                return render(frame, *cancel);
+            } catch (const std::exception& ex) {
+                return fail(SourceLoc{}, std::string("exception: ") + ex.what());
+            } catch (...) {
+                return fail(SourceLoc{}, "unknown exception");
+            }
+        }();
+        const double secs = std::chrono::duration<double>(clock::now() - t0).count();
+        oc.seconds = secs;
+        clear_bar();
+        if (r) {
+            FrameJobResult res = *r;
+            if (res.mrays_per_s <= 0.0 && res.rays > 0 && (res.seconds > 0 || secs > 0))
+                res.mrays_per_s = static_cast<double>(res.rays) / 1e6 / (res.seconds > 0 ? res.seconds : secs);
+            render_secs += res.seconds > 0 ? res.seconds : secs;
+            rays += res.rays;
+            log << "frame " << frame << " end " << fixed(secs, 3) << " s " << fixed(res.mrays_per_s, 2) << " Mrays/s " << count
+                << ": " << main_out << std::endl;
+            oc.state = FrameOutcome::State::Rendered;
+            ++sum.rendered;
+            write_sidecar(outs, frame, secs, res, 0, {});
+        } else if (cancel->load()) {
+            err << "md3render: frame " << frame << " abandoned (stop requested): " << r.error().str() << std::endl;
+            oc.state = FrameOutcome::State::Cancelled;
+            oc.error = r.error().str();
+            cancelled = true;
+        } else {
+            const bool tr = is_transient_error(r.error());
+            err << "md3render: frame " << frame << " FAILED" << (tr ? " (transient)" : "") << ": " << r.error().str() << std::endl;
+            oc.state = tr ? FrameOutcome::State::Transient : FrameOutcome::State::Failed;
+            oc.error = r.error().str();
+            (tr ? transient : hard_failure) = true;
+            ++sum.failed;
+            write_sidecar(outs, frame, secs, FrameJobResult{}, tr ? 75 : 1, oc.error);
+        }
+        sum.frames.push_back(oc);
+        ++done;
+        report_progress();
+        if (cancelled || cancel->load()) {
+            cancelled = true;
+            break;
+        }
+        if ((hard_failure || transient) && !opt.keep_going) break;
+    }
+
+    sum.total_seconds = std::chrono::duration<double>(clock::now() - batch_start).count();
+    for (size_t i = sum.frames.size(); i < total; ++i) sum.frames.push_back(FrameOutcome{opt.frames[i], FrameOutcome::State::Pending, 0.0, {}});
+
+    int status = 0;
+    if (cancelled) status = g_signal != 0 ? 128 + g_signal : 130;
+    else if (hard_failure) status = 1;
+    else if (transient) status = 75;
+    else if (static_cast<size_t>(sum.rendered + sum.skipped) != total) status = 1;
+    sum.exit_status = status;
+
+    clear_bar();
+    const int missing = static_cast<int>(total) - sum.rendered - sum.skipped;
+    log << "Summary: " << total << " frames requested, " << sum.rendered << " rendered, " << sum.skipped << " skipped, " << missing
+        << " not written; " << fixed(sum.total_seconds, 2) << " s total";
+    if (sum.rendered > 0)
+        log << ", " << fixed(render_secs / sum.rendered, 3) << " s/frame, "
+            << fixed(render_secs > 0 ? static_cast<double>(rays) / 1e6 / render_secs : 0.0, 2) << " Mrays/s";
+    log << "; exit " << status;
+    if (cancelled) log << " (stopped by " << (g_signal == SIGTERM ? "SIGTERM" : g_signal == SIGINT ? "SIGINT" : "request") << ")";
+    log << std::endl;
+    if (opt.summary) *opt.summary = std::move(sum);
+    return status;
+}
+
+}  // namespace md3r

@@ -1,0 +1,89 @@
+// renderer/farm/batch_runner.h — the frame loop a farm task runs: skip existing frames, render each
+// frame through a callback, per-frame log lines, parsable progress, JSON stats sidecars, signal-driven
+// cancel and the exit status farms act on.
+//
+// Exit status of run_batch:
+//   0   every requested frame was written (or already existed with skip_existing)
+//   1   a frame failed to render/write (the loop stops at the first failure unless keep_going)
+//   75  transient trouble only (EX_TEMPFAIL: output directory unwritable, disk full, read-only fs);
+//       Slurm's RequeueExit=75 requeues such a task. A hard failure (1) wins over 75.
+//   130 / 143  stopped by SIGINT / SIGTERM (128 + signal) after the frame in flight finished or
+//       abandoned itself (the callback sees `cancel`). A second signal exits at once (128 + signal);
+//       atomic writes still leave no partial frame, only a temp file cleaned at the next start.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "loaders/base/expected.h"
+
+namespace md3r {
+
+struct FrameJobResult {
+    double seconds = 0.0;  // render time reported by the renderer (0: the runner's wall time is used)
+    int spp = 0;
+    uint64_t rays = 0;
+    double mrays_per_s = 0.0;
+};
+
+// Renders AND writes one frame's outputs atomically; returns an Error on failure. It should poll
+// `cancel` (set by SIGINT/SIGTERM) and may return early with an error when it is set.
+using FrameRenderFn = std::function<Expected<FrameJobResult>(int frame, const std::atomic<bool>& cancel)>;
+
+// Errors whose message starts with this prefix are transient (exit 75).
+inline constexpr const char* kTransientPrefix = "transient: ";
+Error transient_error(Error e);  // prefixes the message (idempotent)
+// Transient: the "transient:" prefix, or the message carries the strerror text of EACCES, EPERM on
+// a write, ENOSPC, EDQUOT or EROFS (what write_file_atomic / create_directories report).
+bool is_transient_error(const Error& e);
+bool is_transient_errno(int err);
+
+struct FrameOutcome {
+    enum class State { Pending, Rendered, Skipped, Failed, Transient, Cancelled };
+    int frame = 0;
+    State state = State::Pending;
+    double seconds = 0.0;
+    std::string error;
+};
+
+struct BatchSummary {
+    std::vector<FrameOutcome> frames;
+    int rendered = 0, skipped = 0, failed = 0;
+    double total_seconds = 0.0;
+    int exit_status = 0;
+};
+
+struct BatchOptions {
+    std::vector<int> frames;                                             // in render order
+    std::function<std::vector<std::filesystem::path>(int)> outputs_of;  // final files of a frame; [0] is the EXR
+    bool skip_existing = false;          // --skip-existing / --resume: skip frames whose outputs all exist
+    std::optional<bool> progress_lines;  // "Progress: NN%" + "ALF_PROGRESS NN%"; default: stdout is not a TTY
+    std::optional<bool> progress_bar;    // '\r' bar on the log stream; default: stdout is a TTY
+    std::ostream* log = nullptr;         // per-frame lines, progress, summary (default std::cout); flushed per line
+    std::ostream* err = nullptr;         // errors (default std::cerr)
+    bool stats_sidecar = true;           // "<outputs_of(f)[0]>.json" per rendered/failed frame
+    bool clean_stale_temps = true;       // remove dead writers' temp files in the output folders first
+    bool check_writable = true;          // before rendering: output folder creatable and writable, else 75
+    bool keep_going = false;             // render the remaining frames after a failed one
+    bool install_signal_handlers = true; // SIGINT/SIGTERM set the cancel flag (restored on return)
+    std::atomic<bool>* cancel = nullptr; // optional external cancel flag (tests, embedding)
+    std::string host;                    // for the sidecar; default host_name()
+    BatchSummary* summary = nullptr;     // optional detailed outcome
+};
+
+int run_batch(const BatchOptions& options, const FrameRenderFn& render);
+
+// The sidecar text run_batch writes (one JSON object, newline-terminated).
+std::string frame_stats_json(int frame, double seconds, const FrameJobResult& r, double peak_rss_mb,
+                             const std::string& host, int exit_status, const std::string& error);
+
+// Peak resident set size of this process in MiB (getrusage ru_maxrss).
+double peak_rss_mb();
+
+}  // namespace md3r

@@ -1,0 +1,121 @@
+#!/usr/bin/env bash
+# scripts/fuzz.sh — build the libFuzzer targets (clang, ASan+UBSan) in build-fuzz/, extract seed corpora
+# from the installed OpenArena data into build-fuzz/corpus/<name>/ (never committed), run each fuzzer
+# for a fixed time and print executions and coverage per fuzzer.
+# Usage: scripts/fuzz.sh [seconds-per-fuzzer (default 60)] [fuzzer names... (default: all)]
+# Names: md3 animation_cfg skin shader scene pk3 image.
+# Env: MD3R_FUZZ_BUILD (build dir, default <repo>/build-fuzz), MD3R_BASEOA (OpenArena baseoa folder),
+#      MD3R_FUZZ_JOBS (parallel fuzzers, default 1, at most 2), MD3R_JOBS (build jobs, default 2).
+# Exit status: 0 when no fuzzer found anything, 1 otherwise (artifacts in build-fuzz/artifacts/<name>/).
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+secs="${1:-60}"; shift || true
+all=(md3 animation_cfg skin shader scene pk3 image)
+if [ $# -gt 0 ]; then names=("$@"); else names=("${all[@]}"); fi
+bdir="${MD3R_FUZZ_BUILD:-$root/build-fuzz}"
+baseoa="${MD3R_BASEOA:-/usr/share/games/openarena/baseoa}"
+pjobs="${MD3R_FUZZ_JOBS:-1}"; [ "$pjobs" -gt 2 ] && pjobs=2
+for n in "${names[@]}"; do
+  case " ${all[*]} " in *" $n "*) ;; *) echo "fuzz.sh: unknown fuzzer '$n' (known: ${all[*]})" >&2; exit 2;; esac
+done
+
+# 1. configure + build (clang, sanitizers on the modules, fuzzer-no-link added by tests/fuzz).
+if [ ! -f "$bdir/CMakeCache.txt" ]; then
+  CC=clang CXX=clang++ cmake -S "$root" -B "$bdir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DMD3R_SANITIZE=ON -DMD3R_FUZZ=ON -DMD3R_BUILD_BENCH=OFF >"$bdir.configure.log" 2>&1 \
+    || { cat "$bdir.configure.log" >&2; exit 2; }
+  rm -f "$bdir.configure.log"
+fi
+targets=(); for n in "${names[@]}"; do targets+=("fuzz_$n"); done
+cmake --build "$bdir" --target "${targets[@]}" -j "${MD3R_JOBS:-2}" >"$bdir/fuzz-build.log" 2>&1 \
+  || { tail -40 "$bdir/fuzz-build.log" >&2; exit 2; }
+
+# 2. seeds: a few real files per format from the installed pk3s (skipped when the data is missing),
+#    plus the small synthetic seeds committed in tests/fuzz/seeds/<name>/.
+corpus="$bdir/corpus"
+pk3s=(); [ -d "$baseoa" ] && for p in "$baseoa"/*.pk3; do [ -f "$p" ] && pk3s+=("$p"); done
+# extract <name> <regex> <max size> <count> [prefix byte]: the <count> smallest matching entries.
+extract() {
+  local name="$1" re="$2" maxsz="$3" count="$4" prefix="${5:-}" dir="$corpus/$1" n=0
+  local mark="$bdir/corpus-seeded/$name.$(echo "$re" | md5sum | cut -c1-8)"
+  mkdir -p "$dir" "$bdir/corpus-seeded"
+  { [ "${#pk3s[@]}" -gt 0 ] && [ ! -f "$mark" ]; } || return 0
+  while read -r size pk3 entry; do
+    [ "$n" -ge "$count" ] && break
+    local out="$dir/seed_$(echo "$pk3:$entry" | md5sum | cut -c1-12)"
+    if [ -n "$prefix" ]; then printf "\\x$prefix" >"$out"; else : >"$out"; fi
+    unzip -p "$pk3" "$entry" >>"$out" 2>/dev/null || rm -f "$out"
+    n=$((n + 1))
+  done < <(for p in "${pk3s[@]}"; do
+             unzip -l "$p" | awk -v p="$p" -v re="$re" -v m="$maxsz" \
+               'NF>=4 && $4 ~ re && $1+0 > 0 && $1+0 <= m {print $1, p, $4}'
+           done | sort -n | awk 'NR % 3 == 1')  # every third of the smallest: a spread of sizes
+  touch "$mark"
+}
+for n in "${names[@]}"; do
+  mkdir -p "$corpus/$n" "$bdir/artifacts/$n"
+  case "$n" in
+    md3) extract md3 '[.]md3$' 65536 8 ;;
+    animation_cfg) extract animation_cfg 'animation[.]cfg$' 20000 6 ;;
+    skin) extract skin '[.]skin$' 4096 10 ;;
+    shader) extract shader '^scripts/.*[.]shader$' 8192 8 ;;
+    scene) for f in "$root"/scenes/*.toml; do [ -f "$f" ] && cp "$f" "$corpus/scene/"; done ;;
+    image)
+      extract image '[.]tga$' 20000 6 00
+      extract image '[.]png$' 20000 4 01
+      extract image '[.]jpg$' 20000 4 02 ;;
+    pk3)
+      if [ "${#pk3s[@]}" -gt 0 ] && [ ! -f "$corpus/pk3/small.pk3" ]; then
+        tmp="$(mktemp -d)"
+        (cd "$tmp" && unzip -q "${pk3s[0]}" 'models/players/*/animation.cfg' 'models/players/*/head_default.skin' \
+           'scripts/player_b*.shader' 2>/dev/null || true
+         find . -type f | sort | head -6 >list.txt
+         zip -q -X "$corpus/pk3/small.pk3" -@ <list.txt || true
+         zip -q -X -0 "$corpus/pk3/stored.pk3" -@ <list.txt || true
+         mkdir -p emptydir && zip -q -X "$corpus/pk3/dirs.pk3" emptydir $(head -1 list.txt) || true)
+        rm -rf "$tmp"
+      fi ;;
+  esac
+done
+
+# 3. run. Each run appends new inputs to build-fuzz/corpus/<name>/ (the committed seeds are read-only).
+max_len() { case "$1" in md3|image|pk3) echo 65536;; *) echo 20000;; esac; }
+run_one() {
+  local n="$1" log="$bdir/fuzz-$1.log" extra=() rc=0
+  [ -d "$root/tests/fuzz/seeds/$n" ] && extra+=("$root/tests/fuzz/seeds/$n")
+  ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=1}" \
+  UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}" \
+    "$bdir/tests/fuzz/fuzz_$n" -max_total_time="$secs" -rss_limit_mb=2048 -timeout=10 -max_len="$(max_len "$n")" \
+      -print_final_stats=1 -artifact_prefix="$bdir/artifacts/$n/" "$corpus/$n" "${extra[@]}" >"$log" 2>&1 || rc=$?
+  echo "$rc" >"$bdir/fuzz-$n.rc"
+}
+start=$(date +%s)
+for n in "${names[@]}"; do rm -f "$bdir/fuzz-$n.rc"; done
+running=0
+for n in "${names[@]}"; do
+  echo "fuzz.sh: running fuzz_$n for ${secs}s" >&2
+  run_one "$n" &
+  running=$((running + 1))
+  if [ "$running" -ge "$pjobs" ]; then wait -n || true; running=$((running - 1)); fi
+done
+wait || true
+
+# 4. summary table
+status=0
+printf '%-14s %12s %8s %8s %8s  %s\n' fuzzer executions cov ft corpus result
+for n in "${names[@]}"; do
+  log="$bdir/fuzz-$n.log"; rc="$(cat "$bdir/fuzz-$n.rc" 2>/dev/null || echo 99)"
+  execs="$(grep -Eo 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -Eo '[0-9]+$' | tail -1 || true)"
+  last="$(grep -E '^#[0-9]+' "$log" | tail -1 || true)"
+  [ -z "$execs" ] && execs="$(echo "$last" | grep -Eo '^#[0-9]+' | tr -d '#' || true)"
+  cov="$(echo "$last" | grep -Eo 'cov: [0-9]+' | grep -Eo '[0-9]+' || true)"
+  ft="$(echo "$last" | grep -Eo 'ft: [0-9]+' | grep -Eo '[0-9]+' || true)"
+  files="$(find "$corpus/$n" -type f | wc -l)"
+  result=ok
+  if [ "$rc" != 0 ] || [ -n "$(ls -A "$bdir/artifacts/$n" 2>/dev/null)" ]; then
+    result="FINDING (rc $rc, see $log and $bdir/artifacts/$n/)"; status=1
+  fi
+  printf '%-14s %12s %8s %8s %8s  %s\n' "$n" "${execs:-?}" "${cov:-?}" "${ft:-?}" "$files" "$result"
+done
+echo "fuzz.sh: $(( $(date +%s) - start ))s of fuzzing" >&2
+exit $status

@@ -1,0 +1,37 @@
+# tests/fuzz — libFuzzer entry points, one per parser (built only with -DMD3R_FUZZ=ON and clang).
+# Configure with -DMD3R_SANITIZE=ON -DMD3R_FUZZ=ON (scripts/fuzz.sh does): the top level then builds
+# every module with ASan+UBSan; here the module libraries also get -fsanitize=fuzzer-no-link so
+# libFuzzer sees their coverage, and each fuzzer links -fsanitize=fuzzer,address,undefined.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "MD3R_FUZZ=ON needs clang (configure with CC=clang CXX=clang++)")
+endif()
+if(NOT MD3R_SANITIZE)
+  message(WARNING "MD3R_FUZZ=ON without MD3R_SANITIZE=ON: modules are built without ASan/UBSan")
+endif()
+
+get_property(_mods GLOBAL PROPERTY MD3R_MODULES)
+foreach(m ${_mods})
+  get_target_property(_type ${m} TYPE)
+  if(_type STREQUAL "STATIC_LIBRARY")
+    target_compile_options(${m} PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
+endforeach()
+
+# fuzzer name -> the module it exercises
+set(_lib_md3 md3r_md3)
+set(_lib_animation_cfg md3r_q3)
+set(_lib_skin md3r_q3)
+set(_lib_shader md3r_q3)
+set(_lib_scene md3r_scene)
+set(_lib_pk3 md3r_vfs)
+set(_lib_image md3r_image)
+set(_fuzzers md3 animation_cfg skin shader scene pk3 image)
+add_custom_target(md3r_fuzzers)
+foreach(f ${_fuzzers})
+  add_executable(fuzz_${f} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${f}.cpp)
+  target_include_directories(fuzz_${f} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(fuzz_${f} PRIVATE ${_lib_${f}})
+  target_compile_options(fuzz_${f} PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer -g)
+  target_link_options(fuzz_${f} PRIVATE -fsanitize=fuzzer,address,undefined)
+  add_dependencies(md3r_fuzzers fuzz_${f})
+endforeach()

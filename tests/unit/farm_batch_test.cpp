@@ -1,0 +1,228 @@
+// tests/unit/farm_batch_test.cpp — the batch loop with a fake renderer: skip-existing, exit codes,
+// progress lines, stats sidecars, cancel by flag and by a real SIGTERM.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "renderer/farm/batch_runner.h"
+#include "renderer/farm/frame_pattern.h"
+#include "renderer/output/atomic_file.h"
+#include "tests/support/test_data.h"
+
+namespace md3r {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Fixture {
+    fs::path dir;
+    std::ostringstream log, err;
+    std::vector<int> rendered;
+    BatchOptions opt;
+    explicit Fixture(const std::string& name, std::vector<int> frames) : dir(test::scratch_dir(name)) {
+        opt.frames = std::move(frames);
+        opt.outputs_of = [d = dir](int f) { return std::vector<fs::path>{d / *expand_frame_pattern("f.####.exr", f)}; };
+        opt.log = &log;
+        opt.err = &err;
+        opt.progress_lines = true;
+        opt.progress_bar = false;
+        opt.host = "testhost";
+    }
+    fs::path out(int f) const { return dir / *expand_frame_pattern("f.####.exr", f); }
+    // A fake renderer that writes "frame N" atomically, like the real one.
+    FrameRenderFn writer() {
+        return [this](int f, const std::atomic<bool>&) -> Expected<FrameJobResult> {
+            rendered.push_back(f);
+            auto w = write_file_atomic(out(f), [f](const fs::path& tmp) -> Expected<void> {
+                std::ofstream(tmp) << "frame " << f;
+                return {};
+            });
+            if (!w) return w.error();
+            return FrameJobResult{0.5, 16, 2000000, 0.0};
+        };
+    }
+};
+
+TEST(FarmBatch, RendersEveryFrameInOrderAndExitsZero) {
+    Fixture fx("farm_batch_all", {3, 1, 2});
+    BatchSummary sum;
+    fx.opt.summary = &sum;
+    EXPECT_EQ(run_batch(fx.opt, fx.writer()), 0);
+    EXPECT_EQ(fx.rendered, (std::vector<int>{3, 1, 2}));
+    for (int f : {1, 2, 3}) EXPECT_EQ(test::read_text(fx.out(f)), "frame " + std::to_string(f));
+    EXPECT_EQ(sum.rendered, 3);
+    const std::string log = fx.log.str();
+    EXPECT_NE(log.find("frame 3 start (1/3)"), std::string::npos) << log;
+    EXPECT_TRUE(std::regex_search(log, std::regex("frame 2 end [0-9.]+ s 4\\.00 Mrays/s \\(3/3\\): .*f\\.0002\\.exr")))
+        << log;  // 2e6 rays / 0.5 s
+    EXPECT_NE(log.find("Summary: 3 frames requested, 3 rendered, 0 skipped, 0 not written"), std::string::npos) << log;
+}
+
+TEST(FarmBatch, ProgressLinesAreMonotonicDeadlineAndTractorFormats) {
+    Fixture fx("farm_batch_progress", {1, 2, 3, 4});
+    ASSERT_EQ(run_batch(fx.opt, fx.writer()), 0);
+    std::istringstream in(fx.log.str());
+    std::string line;
+    std::vector<int> deadline, tractor;
+    std::smatch m;
+    while (std::getline(in, line)) {
+        if (std::regex_match(line, m, std::regex("Progress: (\\d+)%"))) deadline.push_back(std::stoi(m[1]));
+        if (std::regex_match(line, m, std::regex("ALF_PROGRESS (\\d+)%"))) tractor.push_back(std::stoi(m[1]));
+        EXPECT_EQ(line.find('\r'), std::string::npos) << "no bar when not a TTY";
+    }
+    EXPECT_EQ(deadline, (std::vector<int>{0, 25, 50, 75, 100}));
+    EXPECT_EQ(tractor, deadline);
+}
+
+TEST(FarmBatch, SkipExistingRendersOnlyMissingFrames) {
+    Fixture fx("farm_batch_skip", {1, 2, 3, 4});
+    std::ofstream(fx.out(2)) << "old";
+    std::ofstream(fx.out(4)) << "old";
+    fx.opt.skip_existing = true;
+    EXPECT_EQ(run_batch(fx.opt, fx.writer()), 0);
+    EXPECT_EQ(fx.rendered, (std::vector<int>{1, 3}));
+    EXPECT_EQ(test::read_text(fx.out(2)), "old");
+    EXPECT_NE(fx.log.str().find("frame 4 skipped, exists (4/4)"), std::string::npos) << fx.log.str();
+    // Without the flag every frame is rendered again.
+    Fixture again("farm_batch_noskip", {1, 2});
+    std::ofstream(again.out(1)) << "old";
+    EXPECT_EQ(run_batch(again.opt, again.writer()), 0);
+    EXPECT_EQ(again.rendered, (std::vector<int>{1, 2}));
+}
+
+TEST(FarmBatch, RenderErrorExitsOneAndStopsUnlessKeepGoing) {
+    Fixture fx("farm_batch_err", {1, 2, 3});
+    auto w = fx.writer();
+    auto failing = [&](int f, const std::atomic<bool>& c) -> Expected<FrameJobResult> {
+        if (f == 2) return fail(SourceLoc{"scene.toml"}, "character 'x' has no model");
+        return w(f, c);
+    };
+    EXPECT_EQ(run_batch(fx.opt, failing), 1);
+    EXPECT_EQ(fx.rendered, (std::vector<int>{1}));
+    EXPECT_FALSE(fs::exists(fx.out(3)));
+    EXPECT_NE(fx.err.str().find("frame 2 FAILED: scene.toml: character 'x' has no model"), std::string::npos) << fx.err.str();
+
+    Fixture kg("farm_batch_keepgoing", {1, 2, 3});
+    kg.opt.keep_going = true;
+    auto w2 = kg.writer();
+    BatchSummary sum;
+    kg.opt.summary = &sum;
+    EXPECT_EQ(run_batch(kg.opt, [&](int f, const std::atomic<bool>& c) -> Expected<FrameJobResult> {
+                  if (f == 2) return fail(SourceLoc{}, "boom");
+                  return w2(f, c);
+              }),
+              1);
+    EXPECT_EQ(kg.rendered, (std::vector<int>{1, 3}));
+    EXPECT_EQ(sum.failed, 1);
+    EXPECT_EQ(sum.frames[1].state, FrameOutcome::State::Failed);
+}
+
+TEST(FarmBatch, TransientErrorsExit75AndHardErrorsWin) {
+    EXPECT_TRUE(is_transient_error(transient_error(Error("license server busy"))));
+    EXPECT_EQ(transient_error(transient_error(Error("x"))).message, "transient: x");
+    EXPECT_TRUE(is_transient_error(Error("out/f.exr: No space left on device")));
+    EXPECT_TRUE(is_transient_error(Error("cannot create directory out: Read-only file system")));
+    EXPECT_TRUE(is_transient_error(Error("open: Permission denied")));
+    EXPECT_FALSE(is_transient_error(Error("scene.toml:3:1: unknown key")));
+
+    Fixture fx("farm_batch_transient", {1, 2});
+    EXPECT_EQ(run_batch(fx.opt, [](int, const std::atomic<bool>&) -> Expected<FrameJobResult> {
+                  return fail(SourceLoc{"out/f.0001.exr"}, "write: No space left on device");
+              }),
+              75);
+
+    Fixture mix("farm_batch_mixed", {1, 2});
+    mix.opt.keep_going = true;
+    EXPECT_EQ(run_batch(mix.opt, [](int f, const std::atomic<bool>&) -> Expected<FrameJobResult> {
+                  if (f == 1) return transient_error(Error("disk busy"));
+                  return fail(SourceLoc{}, "bad shader");
+              }),
+              1);
+}
+
+TEST(FarmBatch, UncreatableOutputFolderFailsBeforeRendering) {
+    Fixture fx("farm_batch_nodir", {1});
+    std::ofstream(fx.dir / "blocker") << "a file where a folder should be";
+    fx.opt.outputs_of = [d = fx.dir](int) { return std::vector<fs::path>{d / "blocker" / "sub" / "f.exr"}; };
+    EXPECT_EQ(run_batch(fx.opt, fx.writer()), 1);  // ENOTDIR is not transient
+    EXPECT_TRUE(fx.rendered.empty());
+}
+
+TEST(FarmBatch, WritesAJsonStatsSidecarPerFrame) {
+    Fixture fx("farm_batch_sidecar", {7});
+    ASSERT_EQ(run_batch(fx.opt, fx.writer()), 0);
+    const fs::path side = fx.dir / "f.0007.exr.json";
+    ASSERT_TRUE(fs::exists(side));
+    const std::string j = test::read_text(side);
+    EXPECT_NE(j.find("\"frame\": 7,"), std::string::npos) << j;
+    EXPECT_NE(j.find("\"spp\": 16,"), std::string::npos) << j;
+    EXPECT_NE(j.find("\"rays\": 2000000,"), std::string::npos) << j;
+    EXPECT_NE(j.find("\"mrays_per_s\": 4.000,"), std::string::npos) << j;
+    EXPECT_NE(j.find("\"host\": \"testhost\""), std::string::npos) << j;
+    EXPECT_NE(j.find("\"exit\": 0}"), std::string::npos) << j;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(j, m, std::regex("\"peak_rss_mb\": ([0-9.]+)")));
+    EXPECT_GT(std::stod(m[1]), 1.0);  // this test process holds more than 1 MiB
+    EXPECT_NEAR(std::stod(m[1]), peak_rss_mb(), 64.0);
+
+    Fixture off("farm_batch_nosidecar", {7});
+    off.opt.stats_sidecar = false;
+    ASSERT_EQ(run_batch(off.opt, off.writer()), 0);
+    EXPECT_FALSE(fs::exists(off.dir / "f.0007.exr.json"));
+}
+
+TEST(FarmBatch, CancelFlagStopsAfterTheFrameInFlight) {
+    Fixture fx("farm_batch_cancel", {1, 2, 3});
+    std::atomic<bool> cancel{false};
+    fx.opt.cancel = &cancel;
+    fx.opt.install_signal_handlers = false;
+    auto w = fx.writer();
+    EXPECT_EQ(run_batch(fx.opt, [&](int f, const std::atomic<bool>& c) -> Expected<FrameJobResult> {
+                  EXPECT_EQ(&c, &cancel);
+                  if (f == 2) cancel = true;  // e.g. a farm stop arriving mid-frame; this frame finishes
+                  return w(f, c);
+              }),
+              130);
+    EXPECT_EQ(fx.rendered, (std::vector<int>{1, 2}));
+    EXPECT_TRUE(fs::exists(fx.out(2)));
+    EXPECT_FALSE(fs::exists(fx.out(3)));
+}
+
+TEST(FarmBatch, SigtermSetsTheCancelFlagAndExits143) {
+    Fixture fx("farm_batch_sigterm", {1, 2, 3});
+    bool saw_cancel = false;
+    EXPECT_EQ(run_batch(fx.opt, [&](int f, const std::atomic<bool>& c) -> Expected<FrameJobResult> {
+                  if (f == 1) {
+                      ::raise(SIGTERM);  // the handler only sets the flag
+                      saw_cancel = c.load();
+                      return fail(SourceLoc{}, "abandoned");  // the renderer gives up on the frame
+                  }
+                  ADD_FAILURE() << "frame " << f << " started after SIGTERM";
+                  return FrameJobResult{};
+              }),
+              143);
+    EXPECT_TRUE(saw_cancel);
+    EXPECT_NE(fx.err.str().find("abandoned (stop requested)"), std::string::npos) << fx.err.str();
+    EXPECT_NE(fx.log.str().find("stopped by SIGTERM"), std::string::npos) << fx.log.str();
+    // The handlers are restored: SIG_DFL again.
+    struct sigaction sa {};
+    sigaction(SIGTERM, nullptr, &sa);
+    EXPECT_EQ(sa.sa_handler, SIG_DFL);
+}
+
+TEST(FarmBatch, RemovesStaleTempFilesOfDeadWritersAtStart) {
+    Fixture fx("farm_batch_stale", {1});
+    // pid 999999999 cannot be running (above pid_max).
+    const fs::path stale = fx.dir / ".f.0001.exr.tmp.999999999.abcdefgh";
+    std::ofstream(stale) << "half a frame";
+    ASSERT_TRUE(is_temp_name_for(stale.filename().string(), "f.0001.exr"));
+    ASSERT_EQ(run_batch(fx.opt, fx.writer()), 0);
+    EXPECT_FALSE(fs::exists(stale));
+}
+
+}  // namespace
+}  // namespace md3r
