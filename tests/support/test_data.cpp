@@ -5,6 +5,9 @@
 #include <fstream>
 #include <sstream>
 
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 namespace md3r::test {
 
 std::filesystem::path baseoa_path() {
@@ -15,7 +18,14 @@ std::filesystem::path baseoa_path() {
 bool have_baseoa() { return std::filesystem::exists(baseoa_path() / "pak2-players.pk3"); }
 
 std::filesystem::path scratch_dir(const std::string& name) {
-    auto p = std::filesystem::path(MD3R_BINARY_DIR) / "test-scratch" / name;
+    // Unique per test and process: ctest runs the tests of one executable in parallel.
+    std::string unique = name;
+    if (const auto* info = ::testing::UnitTest::GetInstance()->current_test_info())
+        unique += std::string("-") + info->test_suite_name() + "." + info->name();
+    for (char& c : unique)
+        if (c == '/') c = '_';
+    unique += "-" + std::to_string(getpid());
+    auto p = std::filesystem::path(MD3R_BINARY_DIR) / "test-scratch" / unique;
     std::filesystem::remove_all(p);
     std::filesystem::create_directories(p);
     return p;

@@ -10,7 +10,7 @@ namespace md3r::test {
 // call require_baseoa(), which fails the test (never silently passes) when it is missing.
 std::filesystem::path baseoa_path();
 bool have_baseoa();
-// A fresh empty directory under the build tree for this test.
+// A fresh empty directory under the build tree, unique to this test and process.
 std::filesystem::path scratch_dir(const std::string& name);
 std::string read_text(const std::filesystem::path& p);
 
