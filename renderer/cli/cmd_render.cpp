@@ -80,7 +80,7 @@ int run_render(const RenderArgs& a) {
     std::vector<int> frames;
     if (!a.frames.empty()) {
         auto f = parse_frame_spec(a.frames);
-        if (!f) { std::cerr << "md3render render: --frames: " << f.error().str() << "\n"; return kExitUsage; }
+        if (!f) { std::cerr << "md3render render: " << f.error().str() << "\n"; return kExitUsage; }
         frames = *f;
     } else {
         int s = a.frame_start == INT32_MIN ? desc.frames.start : a.frame_start;

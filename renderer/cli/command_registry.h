@@ -24,6 +24,7 @@ void add_info_command(CLI::App& root, std::vector<Command>& out);
 void add_export_command(CLI::App& root, std::vector<Command>& out);
 void add_preview_command(CLI::App& root, std::vector<Command>& out);
 void add_render_command(CLI::App& root, std::vector<Command>& out);
+void add_prop_command(CLI::App& root, std::vector<Command>& out);
 void add_submit_command(CLI::App& root, std::vector<Command>& out);
 void add_farm_status_command(CLI::App& root, std::vector<Command>& out);
 void add_contact_sheet_command(CLI::App& root, std::vector<Command>& out);

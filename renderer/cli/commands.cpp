@@ -17,6 +17,7 @@ int run(int argc, char** argv) {
     add_export_command(app, commands);
     add_preview_command(app, commands);
     add_render_command(app, commands);
+    add_prop_command(app, commands);
     add_submit_command(app, commands);
     add_farm_status_command(app, commands);
     add_contact_sheet_command(app, commands);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <set>
 
 #include "loaders/scene/scene_parser.h"
 #include "renderer/anim/character_frame.h"
@@ -123,5 +124,30 @@ TEST(ShotAssembly, LookAtATagAimsAtTheTagsWorldPositionAtThatTime) {
             EXPECT_GT(glm::distance(tag, prev), 1e-4f);  // running: the head moves
         }
         prev = tag;
+    }
+}
+
+TEST(CliRender, DuelWithWeaponsPropKeyedCameraAndDepthOfFieldRenders) {
+    MD3R_REQUIRE_BASEOA();
+    auto dir = test::scratch_dir("cli_duel");
+    // The scene's prop path is relative to the scene folder: render a copy of the scene next to the prop.
+    std::filesystem::create_directories(dir / "props");
+    std::filesystem::copy_file(scenes() + "duel.toml", dir / "duel.toml");
+    auto p = test::run_command(exe() + " make-prop crate " + (dir / "props" / "crate.glb").string());
+    ASSERT_EQ(p.status, 0) << p.err;
+    auto r = test::run_command(exe() + " render " + (dir / "duel.toml").string() +
+                               " --frames 1,12,24 --res 64x36 --spp 2 --set render.max_depth=2 --out " +
+                               (dir / "d.####.exr").string());
+    ASSERT_EQ(r.status, 0) << r.err << r.out;
+    for (int f : {1, 12, 24}) {
+        char name[32];
+        std::snprintf(name, sizeof name, "d.%04d.exr", f);
+        auto img = read_exr(dir / name);
+        ASSERT_TRUE(img.ok()) << img.error().str();
+        // Objects: two characters (ids 1, 2), the ground (1001) and the crate (2001) are all visible somewhere.
+        std::set<int> ids;
+        for (float v : channel(*img, "id.object").data) ids.insert(static_cast<int>(v));
+        EXPECT_TRUE(ids.count(1) && ids.count(2)) << "frame " << f;
+        if (f == 1) EXPECT_TRUE(ids.count(2001)) << "the crate is in view at frame 1";
     }
 }

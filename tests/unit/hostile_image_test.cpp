@@ -41,7 +41,7 @@ void put_chunk(std::vector<std::byte>& png, const char* type, const std::vector<
 // A PNG signature + a valid IHDR (8-bit RGBA) declaring w x h, + an IDAT of a few zero bytes + IEND.
 std::vector<std::byte> png_header_only(uint32_t w, uint32_t h) {
     std::vector<std::byte> png;
-    for (int v : {0x89, 'P', 'N', 'G', 0x0d, 0x0a, 0x1a, 0x0a}) png.push_back(std::byte(v));
+    for (int v : {0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a}) png.push_back(std::byte(v));
     std::vector<std::byte> ihdr;
     put_be32(ihdr, w);
     put_be32(ihdr, h);
