@@ -2,3 +2,7 @@
 # md3r::Accel for refit vs rebuild vs motion blur (results: docs/decisions/bvh-update.md).
 add_executable(bench_bvh bench_bvh.cpp bench_character.cpp)
 target_link_libraries(bench_bvh PRIVATE md3r_accel TBB::tbb)
+
+# bench_render: pose + commit + render per frame on a real OpenArena character (needs the data).
+add_executable(bench_render bench_render.cpp)
+target_link_libraries(bench_render PRIVATE md3r_cli)

@@ -10,16 +10,25 @@ namespace {
 
 using namespace md3r;
 
+std::string sname(size_t i) {  // appended piecewise: GCC 12 warns (-Wrestrict) on "s" + std::string
+    std::string s = "s";
+    s += std::to_string(i);
+    return s;
+}
+
 TEST(HostileShader, DefinitionsBeyondTheLibraryCapAreDroppedWithOneWarning) {
     std::string text;
     const size_t n = kMaxShaderDefs + 3;
-    for (size_t i = 0; i < n; ++i) text += "s" + std::to_string(i) + "\n{\n{\nmap s.tga\n}\n}\n";
+    for (size_t i = 0; i < n; ++i) {
+        text += sname(i);
+        text += "\n{\n{\nmap s.tga\n}\n}\n";
+    }
     Diagnostics diags;
     ShaderLibrary lib;
     lib.add_script(text, "scripts/many.shader", diags);
     EXPECT_EQ(lib.size(), kMaxShaderDefs);
-    EXPECT_NE(lib.find("s" + std::to_string(kMaxShaderDefs - 1)), nullptr);
-    EXPECT_EQ(lib.find("s" + std::to_string(kMaxShaderDefs)), nullptr);
+    EXPECT_NE(lib.find(sname(kMaxShaderDefs - 1)), nullptr);
+    EXPECT_EQ(lib.find(sname(kMaxShaderDefs)), nullptr);
     ASSERT_EQ(diags.warning_count(), 1u);
     const int line = static_cast<int>(kMaxShaderDefs) * 6 + 1;
     EXPECT_EQ(diags.items().back().str(), "warning: scripts/many.shader:" + std::to_string(line) +
