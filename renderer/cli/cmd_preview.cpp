@@ -9,8 +9,6 @@
 #include "renderer/cli/frame_writer.h"
 #include "renderer/cli/shot_state.h"
 #include "renderer/integrator/render_frame.h"
-#include "renderer/light/environment.h"
-#include "renderer/light/sun.h"
 
 namespace md3r::cli {
 
@@ -50,7 +48,7 @@ int run_preview(const PreviewArgs& a) {
     ShotCharacter& c = **ch;
     c.rig.legs = make_rig(c.model, {{*legs, 0.0, 1.0}}, {}, {}).legs;
     c.rig.torso = make_rig(c.model, {}, {{*torso, 0.0, 1.0}}, {}).torso;
-    shot.add_ground(GroundDesc{});
+    shot.add_ground(SceneGround{});
     if (auto r = shot.build(BvhPolicy::Auto); !r) { std::cerr << "md3render preview: " << r.error().str() << "\n"; return kExitRenderError; }
     const double t_ms[1] = {a.time * 1000.0};
     if (auto r = shot.update(t_ms); !r) { std::cerr << "md3render preview: " << r.error().str() << "\n"; return kExitRenderError; }
@@ -68,8 +66,7 @@ int run_preview(const PreviewArgs& a) {
     scene.camera.width = w;
     scene.camera.height = h;
     scene.camera.focus_distance = dist;
-    scene.lights.push_back(std::make_shared<ConstantEnvironment>(vec3(0.35f, 0.42f, 0.55f)));
-    scene.lights.push_back(std::make_shared<SunLight>(glm::normalize(vec3(0.6f, 0.9f, 0.8f)), 0.53f, vec3(2.6f, 2.4f, 2.1f)));
+    shot.add_default_lights();
 
     RenderSettings s;
     s.width = w;

@@ -169,12 +169,12 @@ float aperture_of(const SceneCamera& c, float fstop) {
     return aperture_radius_from_fstop(focal, fstop);
 }
 
-void add_lights(const SceneDesc& desc, RenderScene& scene, std::vector<Error>& errors) {
+void add_lights(const SceneDesc& desc, ShotState& state, std::vector<Error>& errors) {
     if (desc.lights.empty()) {
-        scene.lights.push_back(std::make_shared<ConstantEnvironment>(vec3(0.35f, 0.42f, 0.55f)));
-        scene.lights.push_back(std::make_shared<SunLight>(glm::normalize(vec3(0.6f, 0.9f, 0.8f)), 0.53f, vec3(2.6f, 2.4f, 2.1f)));
+        state.add_default_lights();
         return;
     }
+    RenderScene& scene = state.scene();
     for (const SceneLight& l : desc.lights) {
         const vec3 rad = l.color * l.intensity;
         switch (l.type) {
@@ -264,15 +264,9 @@ std::unique_ptr<Shot> build_shot(const SceneDesc& desc, std::vector<Error>& erro
         }
         if (matched == 0) errors.push_back(located(mo.loc, "character '" + mo.character + "' has no visible surface '" + mo.surface + "'"));
     }
-    GroundDesc g;
-    g.enabled = desc.ground.enabled;
-    g.height = desc.ground.height;
-    g.size = desc.ground.size;
-    g.color = desc.ground.color;
-    g.shadow_catcher = desc.ground.shadow_catcher;
-    st.add_ground(g);
+    st.add_ground(desc.ground);
     add_props(desc, st, errors);
-    add_lights(desc, st.scene(), errors);
+    add_lights(desc, st, errors);
 
     // Camera.
     const SceneCamera& cam = desc.camera;

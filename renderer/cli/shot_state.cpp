@@ -2,6 +2,8 @@
 #include "renderer/cli/shot_state.h"
 
 #include "loaders/image/image_reader.h"
+#include "renderer/light/environment.h"
+#include "renderer/light/sun.h"
 #include "renderer/texture/texture.h"
 
 namespace md3r::cli {
@@ -108,7 +110,7 @@ uint32_t ShotState::add_static_mesh(std::unique_ptr<TriangleMesh> mesh, Material
     return id;
 }
 
-void ShotState::add_ground(const GroundDesc& g) {
+void ShotState::add_ground(const SceneGround& g) {
     if (!g.enabled) return;
     auto mesh = std::make_unique<TriangleMesh>();
     float h = g.size * 0.5f;
@@ -126,6 +128,12 @@ void ShotState::add_ground(const GroundDesc& g) {
     m.specular = 0.0f;
     m.shadow_catcher = g.shadow_catcher;
     add_static_mesh(std::move(mesh), m);
+}
+
+void ShotState::add_default_lights() {
+    scene_.lights.push_back(std::make_shared<ConstantEnvironment>(vec3(0.35f, 0.42f, 0.55f)));
+    scene_.lights.push_back(
+        std::make_shared<SunLight>(glm::normalize(vec3(0.6f, 0.9f, 0.8f)), 0.53f, vec3(2.6f, 2.4f, 2.1f)));
 }
 
 Expected<void> ShotState::build(BvhPolicy policy) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "loaders/q3/player_model.h"
+#include "loaders/scene/scene_desc.h"
 #include "loaders/vfs/vfs.h"
 #include "renderer/anim/character_frame.h"
 #include "renderer/integrator/render_scene.h"
@@ -27,14 +28,6 @@ struct ShotCharacter {
     uint32_t object_id = 0;
 };
 
-struct GroundDesc {
-    bool enabled = true;
-    float height = 0.0f;
-    float size = 50.0f;
-    vec3 color{0.5f};
-    bool shadow_catcher = false;
-};
-
 class ShotState {
 public:
     explicit ShotState(Vfs vfs);
@@ -48,7 +41,9 @@ public:
     ShotCharacter* find_character(const std::string& name);
     const std::vector<std::unique_ptr<ShotCharacter>>& characters() const { return characters_; }
 
-    void add_ground(const GroundDesc& ground);
+    void add_ground(const SceneGround& ground);
+    // The default lighting of shots that name none: a blue-grey sky and a warm sun.
+    void add_default_lights();
     // A static triangle mesh with its material (props). Returns the material index.
     uint32_t add_static_mesh(std::unique_ptr<TriangleMesh> mesh, Material material);
 

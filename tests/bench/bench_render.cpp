@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
                 r.parts = (*c)->rig.parts;
                 return r;
             }();
-            shot.add_ground({});
+            shot.add_ground(SceneGround{});
             if (auto r = shot.build(policy); !r) { std::fprintf(stderr, "%s\n", r.error().str().c_str()); return 1; }
             RenderScene& scene = shot.scene();
             scene.camera.poses = {CameraPose{vec3(1.6f, 1.2f, 2.6f), vec3(0, 0.8f, 0), vec3(0, 1, 0), 40.0f}};

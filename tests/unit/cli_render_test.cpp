@@ -148,6 +148,8 @@ TEST(CliRender, DuelWithWeaponsPropKeyedCameraAndDepthOfFieldRenders) {
         std::set<int> ids;
         for (float v : channel(*img, "id.object").data) ids.insert(static_cast<int>(v));
         EXPECT_TRUE(ids.count(1) && ids.count(2)) << "frame " << f;
-        if (f == 1) EXPECT_TRUE(ids.count(2001)) << "the crate is in view at frame 1";
+        if (f == 1) {
+            EXPECT_TRUE(ids.count(2001)) << "the crate is in view at frame 1";
+        }
     }
 }
