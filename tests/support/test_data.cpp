@@ -21,10 +21,10 @@ std::filesystem::path scratch_dir(const std::string& name) {
     // Unique per test and process: ctest runs the tests of one executable in parallel.
     std::string unique = name;
     if (const auto* info = ::testing::UnitTest::GetInstance()->current_test_info())
-        unique += std::string("-") + info->test_suite_name() + "." + info->name();
+        unique.append("-").append(info->test_suite_name()).append(".").append(info->name());
     for (char& c : unique)
         if (c == '/') c = '_';
-    unique += "-" + std::to_string(getpid());
+    unique.append("-").append(std::to_string(getpid()));
     auto p = std::filesystem::path(MD3R_BINARY_DIR) / "test-scratch" / unique;
     std::filesystem::remove_all(p);
     std::filesystem::create_directories(p);
