@@ -13,17 +13,26 @@ ShotState::ShotState(Vfs vfs) : vfs_(std::move(vfs)) {
     default_texture_ = Texture::create(engine_default_image());
 }
 
-std::shared_ptr<const Texture> ShotState::texture(const std::string& vpath) {
-    if (auto it = textures_.find(vpath); it != textures_.end()) return it->second;
-    std::shared_ptr<const Texture> tex = default_texture_;
+const ImageRGBA* ShotState::image(const std::string& vpath) {
+    if (auto it = images_.find(vpath); it != images_.end()) return it->second.get();
+    std::unique_ptr<ImageRGBA> decoded;
     auto bytes = vfs_.read(vpath);
     if (!bytes) {
         diags_.warn({}, bytes.error().str() + " (using the engine's default texture)");
     } else if (auto img = decode_image(*bytes, vpath); !img) {
         diags_.warn({}, img.error().str() + " (using the engine's default texture)");
     } else {
-        tex = Texture::create(*img);
+        decoded = std::make_unique<ImageRGBA>(std::move(*img));
     }
+    const ImageRGBA* p = decoded.get();
+    images_[vpath] = std::move(decoded);
+    return p;
+}
+
+std::shared_ptr<const Texture> ShotState::texture(const std::string& vpath) {
+    if (auto it = textures_.find(vpath); it != textures_.end()) return it->second;
+    const ImageRGBA* img = image(vpath);
+    auto tex = img ? Texture::create(*img) : default_texture_;
     textures_[vpath] = tex;
     return tex;
 }
@@ -31,9 +40,7 @@ std::shared_ptr<const Texture> ShotState::texture(const std::string& vpath) {
 const AlphaMask* ShotState::alpha_mask(const std::string& vpath, AlphaMask::Func func) {
     std::string key = vpath + "#" + std::to_string(static_cast<int>(func));
     if (auto it = masks_.find(key); it != masks_.end()) return it->second.get();
-    auto bytes = vfs_.read(vpath);
-    if (!bytes) return nullptr;
-    auto img = decode_image(*bytes, vpath);
+    const ImageRGBA* img = image(vpath);
     if (!img) return nullptr;
     auto mask = std::make_unique<AlphaMask>(make_alpha_mask(*img, func));
     const AlphaMask* p = mask.get();

@@ -57,7 +57,9 @@ public:
     // World-space bounds of every character at time step 0 (after update).
     bool character_bounds(vec3& lo, vec3& hi) const;
 
-    // Texture of a virtual image path, decoded once (linear, MIP); grey default when it fails.
+    // A virtual image path decoded once (linear, straight alpha); nullptr (with a warning) on failure.
+    const ImageRGBA* image(const std::string& vpath);
+    // Texture of a virtual image path (linear, MIP); the engine's default texture when it fails.
     std::shared_ptr<const Texture> texture(const std::string& vpath);
     const AlphaMask* alpha_mask(const std::string& vpath, AlphaMask::Func func);
 
@@ -69,6 +71,7 @@ private:
     Diagnostics diags_, shader_diags_;
     std::vector<std::unique_ptr<ShotCharacter>> characters_;
     std::vector<std::unique_ptr<TriangleMesh>> static_meshes_;
+    std::map<std::string, std::unique_ptr<ImageRGBA>> images_;
     std::map<std::string, std::shared_ptr<const Texture>> textures_;
     std::map<std::string, std::unique_ptr<AlphaMask>> masks_;
     std::shared_ptr<const Texture> default_texture_;
