@@ -1,5 +1,7 @@
 # Tests: one GoogleTest executable per module prefix of tests/unit/<module>_<topic>_test.cpp
-# (and tests/render/*_test.cpp as "render"), all linked against every module and tests/support.
+# (and tests/render/*_test.cpp as "render"), linked against tests/support and the modules: loader
+# groups (the parsers of untrusted input) against the loader modules only, so a sanitizer build of
+# just those (target `loader_tests`) stays small; every other group against all modules.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 get_property(MD3R_ALL_MODULES GLOBAL PROPERTY MD3R_MODULES)
@@ -7,7 +9,16 @@ get_property(MD3R_ALL_MODULES GLOBAL PROPERTY MD3R_MODULES)
 file(GLOB _support CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(md3r_test_support STATIC ${_support})
 target_include_directories(md3r_test_support PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(md3r_test_support PUBLIC ${MD3R_ALL_MODULES} GTest::gtest)
+set(MD3R_LOADER_MODULES "")
+foreach(m ${MD3R_ALL_MODULES})
+  get_target_property(_dir ${m} SOURCE_DIR)
+  if(_dir MATCHES "/loaders/")
+    list(APPEND MD3R_LOADER_MODULES ${m})
+  endif()
+endforeach()
+# Keep in step with the label regex of scripts/test.sh's sanitizer run.
+set(MD3R_LOADER_GROUPS base vfs md3 q3 scene image gltf hostile)
+target_link_libraries(md3r_test_support PUBLIC ${MD3R_LOADER_MODULES} GTest::gtest)
 target_compile_definitions(md3r_test_support PUBLIC
   MD3R_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MD3R_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
@@ -26,9 +37,15 @@ foreach(src ${_render})
 endforeach()
 list(REMOVE_DUPLICATES _groups)
 
+add_custom_target(loader_tests)
 foreach(g ${_groups})
   add_executable(test_${g} ${_src_${g}})
   target_link_libraries(test_${g} PRIVATE md3r_test_support GTest::gtest_main)
+  if(g IN_LIST MD3R_LOADER_GROUPS)
+    add_dependencies(loader_tests test_${g})
+  else()
+    target_link_libraries(test_${g} PRIVATE ${MD3R_ALL_MODULES})
+  endif()
   gtest_discover_tests(test_${g} DISCOVERY_TIMEOUT 120 TEST_PREFIX "${g}."
     PROPERTIES TIMEOUT 900 LABELS ${g})
 endforeach()

@@ -6,8 +6,18 @@
 #include <cstdint>
 #include <span>
 
+#include <OpenImageIO/imageio.h>
+
 #include "loaders/image/image_reader.h"
 #include "tests/fuzz/fuzz_check.h"
+
+// One decoder thread: OIIO's worker pool otherwise makes each run wait for scheduling on a busy
+// machine (about 100 ms of wall time per input for 1 ms of work).
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+    OIIO::attribute("threads", 1);
+    OIIO::attribute("exr_threads", 1);
+    return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     using namespace md3r;
