@@ -50,12 +50,17 @@ TEST(Md3Installed, TruncatedAndFlippedRealFilesGiveErrorsOrValidModels) {
     MD3R_REQUIRE_BASEOA();
     Vfs vfs;
     ASSERT_TRUE(vfs.mount_base(test::baseoa_path()).ok());
-    for (const char* path : {"models/players/sergei/head.md3", "models/players/tony/lower.md3"}) {
+    // Truncations of a 218-frame head at every 97th byte; single-byte flips of a small 1-frame head
+    // at every 7th byte (every field of it) and of the large head at every 997th byte. (Strides keep
+    // the test fast under ASan in CI: a valid parse runs the normal fix-ups over every frame.)
+    struct Case { const char* path; size_t cut_stride, flip_stride; };
+    for (const Case& c : {Case{"models/players/sergei/head.md3", 97, 997}, Case{"models/players/major/head.md3", 97, 7}}) {
+        const char* path = c.path;
         auto bytes = vfs.read(path);
         ASSERT_TRUE(bytes.ok());
         const std::vector<std::byte>& full = *bytes;
         size_t errors = 0, ok = 0;
-        for (size_t cut = 0; cut < full.size(); cut += 97) {
+        for (size_t cut = 0; cut < full.size(); cut += c.cut_stride) {
             std::vector<std::byte> part(full.begin(), full.begin() + static_cast<long>(cut));
             Diagnostics d;
             auto m = read_md3(part, path, Md3Options{}, d);
@@ -67,8 +72,7 @@ TEST(Md3Installed, TruncatedAndFlippedRealFilesGiveErrorsOrValidModels) {
             }
         }
         EXPECT_GT(errors, 0u);
-        // Flip one byte at a time at a stride (every 131st byte, all bits), in the header and payload.
-        for (size_t at = 0; at < full.size(); at += 131) {
+        for (size_t at = 0; at < full.size(); at += c.flip_stride) {
             std::vector<std::byte> copy = full;
             copy[at] = ~copy[at];
             Diagnostics d;
