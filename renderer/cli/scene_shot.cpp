@@ -45,8 +45,7 @@ void build_timeline(const SceneCharacter& sc, ShotCharacter& c, std::vector<Erro
     c.rig.torso = timeline.torso;
 }
 
-Material material_from_gltf(const GltfScene& g, int index, ShotState& state, Diagnostics& diags, const AlphaMask** mask,
-                            std::vector<std::unique_ptr<AlphaMask>>& masks) {
+Material material_from_gltf(const GltfScene& g, int index, ShotState& state, const AlphaMask** mask) {
     Material m;
     if (index < 0 || index >= static_cast<int>(g.materials.size())) return m;
     const GltfMaterial& gm = g.materials[index];
@@ -61,17 +60,15 @@ Material material_from_gltf(const GltfScene& g, int index, ShotState& state, Dia
         if (img) {
             m.base = Texture::create(*img);
             if (gm.alpha_mode == GltfMaterial::AlphaMode::Mask) {
-                masks.push_back(std::make_unique<AlphaMask>(make_alpha_mask(*img, AlphaMask::Func::GE128)));
-                *mask = masks.back().get();
+                *mask = state.own_mask(std::make_unique<AlphaMask>(make_alpha_mask(*img, AlphaMask::Func::GE128)));
                 m.kind = Material::Cutout;
                 m.alpha_cutoff = gm.alpha_cutoff;
             }
         } else {
-            diags.warn({}, img.error().str());
+            state.diagnostics().warn({}, img.error().str());
         }
     }
     if (gm.alpha_mode == GltfMaterial::AlphaMode::Blend) m.kind = Material::Translucent;
-    (void)state;
     return m;
 }
 
@@ -81,12 +78,6 @@ mat4 prop_matrix(const SceneProp& p) {
     m = glm::rotate(m, glm::radians(p.rotation_deg.x), vec3(1, 0, 0));
     m = glm::rotate(m, glm::radians(p.rotation_deg.z), vec3(0, 0, 1));
     return glm::scale(m, p.scale);
-}
-
-// Prop alpha masks must outlive the accel: kept for the process lifetime of the shot.
-std::vector<std::unique_ptr<AlphaMask>>& prop_masks() {
-    static std::vector<std::unique_ptr<AlphaMask>> m;
-    return m;
 }
 
 void add_props(const SceneDesc& desc, ShotState& state, std::vector<Error>& errors) {
@@ -114,7 +105,7 @@ void add_props(const SceneDesc& desc, ShotState& state, std::vector<Error>& erro
             }
             if (prim.uvs.size() == prim.positions.size()) mesh->uvs = prim.uvs;
             const AlphaMask* mask = nullptr;
-            Material mat = material_from_gltf(*g, prim.material, state, state.diagnostics(), &mask, prop_masks());
+            Material mat = material_from_gltf(*g, prim.material, state, &mask);
             if (mask && mesh->uvs.empty()) { mask = nullptr; mat.kind = Material::Opaque; }
             mesh->alpha = mask;
             mesh->object_id = 2000;

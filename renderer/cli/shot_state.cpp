@@ -48,6 +48,11 @@ const AlphaMask* ShotState::alpha_mask(const std::string& vpath, AlphaMask::Func
     return p;
 }
 
+const AlphaMask* ShotState::own_mask(std::unique_ptr<AlphaMask> mask) {
+    owned_masks_.push_back(std::move(mask));
+    return owned_masks_.back().get();
+}
+
 Material ShotState::make_material(const SurfaceMaterial& sm) {
     Material m;
     m.two_sided = sm.two_sided;

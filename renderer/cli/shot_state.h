@@ -62,6 +62,8 @@ public:
     // Texture of a virtual image path (linear, MIP); the engine's default texture when it fails.
     std::shared_ptr<const Texture> texture(const std::string& vpath);
     const AlphaMask* alpha_mask(const std::string& vpath, AlphaMask::Func func);
+    // Keeps a mask alive as long as the accel that filters with it (props' masks).
+    const AlphaMask* own_mask(std::unique_ptr<AlphaMask> mask);
 
 private:
     Material make_material(const SurfaceMaterial& sm);
@@ -74,6 +76,7 @@ private:
     std::map<std::string, std::unique_ptr<ImageRGBA>> images_;
     std::map<std::string, std::shared_ptr<const Texture>> textures_;
     std::map<std::string, std::unique_ptr<AlphaMask>> masks_;
+    std::vector<std::unique_ptr<AlphaMask>> owned_masks_;
     std::shared_ptr<const Texture> default_texture_;
     std::unique_ptr<Accel> accel_;
     RenderScene scene_;
