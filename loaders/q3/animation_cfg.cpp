@@ -230,6 +230,14 @@ Expected<AnimationSet> parse_animation_cfg(std::string_view text, std::string_vi
     return set;
 }
 
+namespace {
+// The frame an animation reaches at its end: first + num - 1, or first - 1 for num == 0.
+long long last_frame(const Animation& a) {
+    return a.num_frames > 0 ? static_cast<long long>(a.first_frame) + a.num_frames - 1
+                            : static_cast<long long>(a.first_frame) - 1;
+}
+}  // namespace
+
 FrameNeeds frame_needs(const AnimationSet& set) {
     FrameNeeds n;
     for (int i = 0; i < kAnimCount; ++i) {
@@ -237,8 +245,7 @@ FrameNeeds frame_needs(const AnimationSet& set) {
         AnimPart part = anim_part(id);
         if (part == AnimPart::Flag) continue;
         const Animation& a = set.anims[static_cast<size_t>(i)];
-        long long last = a.num_frames > 0 ? static_cast<long long>(a.first_frame) + a.num_frames - 1
-                                          : static_cast<long long>(a.first_frame) - 1;
+        const long long last = last_frame(a);
         int need = static_cast<int>(last > INT_MAX ? INT_MAX : last);
         if ((part == AnimPart::Both || part == AnimPart::Lower) && need > n.lower) {
             n.lower = need;
@@ -259,8 +266,7 @@ Expected<void> check_frame_ranges(const AnimationSet& set, int lower_frames, int
         AnimPart part = anim_part(id);
         if (part == AnimPart::Flag) continue;
         const Animation& a = set.anims[static_cast<size_t>(i)];
-        long long last = a.num_frames > 0 ? static_cast<long long>(a.first_frame) + a.num_frames - 1
-                                          : static_cast<long long>(a.first_frame) - 1;
+        const long long last = last_frame(a);
         auto check = [&](int frames) { return last < 0 || last < frames; };
         SourceLoc loc = SourceLoc::at_line(std::string(cfg_name), a.line);
         if ((part == AnimPart::Both || part == AnimPart::Lower) && !check(lower_frames))
