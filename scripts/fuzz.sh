@@ -6,6 +6,8 @@
 # Names: md3 animation_cfg skin shader scene pk3 image.
 # Env: MD3R_FUZZ_BUILD (build dir, default <repo>/build-fuzz), MD3R_BASEOA (OpenArena baseoa folder),
 #      MD3R_FUZZ_JOBS (parallel fuzzers, default 1, at most 2), MD3R_JOBS (build jobs, default 2).
+# Every run appends one row per fuzzer to <build>/ledger.tsv (date, commit, fuzzer, seconds, executions,
+# cov, ft, result) and the summary prints the totals over the ledger: the executions of all runs.
 # Exit status: 0 when no fuzzer found anything, 1 otherwise (artifacts in build-fuzz/artifacts/<name>/).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -89,6 +91,7 @@ run_one() {
       -print_final_stats=1 -artifact_prefix="$bdir/artifacts/$n/" "$corpus/$n" "${extra[@]}" >"$log" 2>&1 || rc=$?
   echo "$rc" >"$bdir/fuzz-$n.rc"
 }
+rev="$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)"
 start=$(date +%s)
 for n in "${names[@]}"; do rm -f "$bdir/fuzz-$n.rc"; done
 running=0
@@ -116,6 +119,12 @@ for n in "${names[@]}"; do
     result="FINDING (rc $rc, see $log and $bdir/artifacts/$n/)"; status=1
   fi
   printf '%-14s %12s %8s %8s %8s  %s\n' "$n" "${execs:-?}" "${cov:-?}" "${ft:-?}" "$files" "$result"
+  printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$(date -u +%FT%TZ)" "$rev" "$n" "$secs" "${execs:-0}" "${cov:-0}" \
+    "${ft:-0}" "${result%% *}" >>"$bdir/ledger.tsv"
 done
+echo "totals over $bdir/ledger.tsv (all runs):"
+awk -F'\t' '{ e[$3] += $5; r[$3]++; if ($6 > c[$3]) c[$3] = $6; if ($8 != "ok") f[$3]++ }
+  END { for (n in e) printf "  %-14s %12d executions in %d runs, max cov %d, findings %d\n", n, e[n], r[n], c[n], f[n] + 0 }' \
+  "$bdir/ledger.tsv" | sort
 echo "fuzz.sh: $(( $(date +%s) - start ))s of fuzzing" >&2
 exit $status

@@ -8,6 +8,8 @@
 
 #include "loaders/image/image_reader.h"
 
+#include "loaders/image/encoded_size.h"
+
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
@@ -48,21 +50,8 @@ std::string one_line(std::string s) {
     return s.empty() ? std::string("unknown decoder error") : s;
 }
 
-// TGA facts the engine cares about (18-byte header): the top-down flag, which the engine ignores.
-struct TgaHeader {
-    bool valid = false;
-    bool top_down = false;
-};
-TgaHeader parse_tga_header(std::span<const std::byte> b) {
-    TgaHeader h;
-    if (b.size() < 18) return h;
-    h.valid = true;
-    h.top_down = (std::to_integer<unsigned>(b[17]) & 0x20u) != 0;
-    return h;
-}
-
 Expected<ImageRGBA> decode_with(OIIO::ImageInput& in, const std::string& name, const std::string& ext,
-                                const TgaHeader& tga, const ImageLoadOptions& opt) {
+                                std::span<const std::byte> bytes, const ImageLoadOptions& opt) {
     const SourceLoc loc{name};
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);  // straight alpha; we premultiply in linear later
@@ -92,6 +81,13 @@ Expected<ImageRGBA> decode_with(OIIO::ImageInput& in, const std::string& name, c
         return fail(loc, "image " + dims + " has " + std::to_string(npix) + " pixels, more than the limit of " +
                              std::to_string(opt.max_pixels));
     if (spec.deep) return fail(loc, "deep images are not supported");
+    // A header may declare far more pixels than the file can hold (truncated or hostile): refuse
+    // before allocating, so memory stays proportional to the file size.
+    const PixelBudget budget = encoded_pixel_budget(ext, bytes, static_cast<uint64_t>(w), static_cast<uint64_t>(h));
+    if (npix > budget.max_pixels)
+        return fail(loc, "truncated or corrupt " + ext + ": header declares " + dims + " (" + std::to_string(npix) +
+                             " pixels) but a " + std::to_string(bytes.size()) + "-byte file holds at most " +
+                             std::to_string(budget.max_pixels) + " (" + budget.why + ")");
 
     const int nch = std::min(spec.nchannels, 4);
     std::vector<float> src(static_cast<size_t>(npix) * nch);
@@ -136,7 +132,8 @@ Expected<ImageRGBA> decode_with(OIIO::ImageInput& in, const std::string& name, c
     img.height = h;
     img.name = name;
     img.pixels.resize(static_cast<size_t>(npix) * 4);
-    const bool flip = ext == "tga" && tga.valid && tga.top_down;  // engine: every TGA is bottom-up
+    const TgaHeader tga = ext == "tga" ? parse_tga_header(bytes) : TgaHeader{};
+    const bool flip = tga.valid && tga.top_down;  // engine: every TGA is bottom-up
     for (int y = 0; y < h; ++y) {
         const int sy = flip ? h - 1 - y : y;
         for (int x = 0; x < w; ++x) {
@@ -172,7 +169,7 @@ Expected<ImageRGBA> decode_impl(std::span<const std::byte> bytes, const std::str
         (void)in->geterror();
         return fail(SourceLoc{name}, std::string("the OpenImageIO ") + fmt + " reader cannot read from memory");
     }
-    auto r = decode_with(*in, name, ext, ext == "tga" ? parse_tga_header(bytes) : TgaHeader{}, opt);
+    auto r = decode_with(*in, name, ext, bytes, opt);
     (void)in->geterror();
     (void)OIIO::geterror();
     return r;

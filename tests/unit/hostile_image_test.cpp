@@ -110,4 +110,72 @@ TEST(HostileImage, TruncatedRealJpegIsACorruptDataError) {
     EXPECT_EQ(r2.error().str().rfind("soi.jpg: cannot decode jpg image: ", 0), 0u) << r2.error().str();
 }
 
+// Headers declaring more pixels than the file can hold are refused before the pixel buffer is
+// allocated: memory stays proportional to the file size (encoded_size.h has the rules).
+TEST(HostileImage, UncompressedTgaDeclaringMorePixelsThanItHoldsIsRefusedBeforeAllocating) {
+    auto t = tga_header(1024, 1024, 32);
+    t.resize(t.size() + 100, std::byte(7));
+    auto r = decode_image(t, "big.tga");
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().str(),
+              "big.tga: truncated or corrupt tga: header declares 1024x1024 (1048576 pixels) but a 118-byte file holds "
+              "at most 25 (uncompressed, 32 bits per pixel, 100 bytes of pixel data)");
+    // The same header with all its pixel data decodes.
+    auto whole = tga_header(16, 16, 32);
+    whole.resize(whole.size() + 16 * 16 * 4, std::byte(200));
+    auto ok = decode_image(whole, "whole.tga");
+    ASSERT_TRUE(ok.ok()) << ok.error().str();
+    EXPECT_EQ(ok->width, 16);
+}
+
+TEST(HostileImage, RunLengthTgaDeclaringMorePixelsThanItsPacketsCanHoldIsRefused) {
+    auto t = tga_header(2048, 2048, 32);
+    t[2] = std::byte(10);  // RLE true-colour
+    for (int i = 0; i < 20; ++i) {  // 20 run packets of 128 pixels: 5 bytes each
+        t.push_back(std::byte(0xff));
+        for (int c = 0; c < 4; ++c) t.push_back(std::byte(9));
+    }
+    auto r = decode_image(t, "rle.tga");
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().str(),
+              "rle.tga: truncated or corrupt tga: header declares 2048x2048 (4194304 pixels) but a 118-byte file holds "
+              "at most 2560 (run-length packets hold at most 128 pixels, 100 bytes of pixel data)");
+}
+
+TEST(HostileImage, PngDeclaringMoreRowsThanZlibCanInflateIsRefused) {
+    const auto png = png_header_only(4096, 4096);  // 61 bytes: at most 62952 inflated bytes = 3 RGBA rows
+    auto r = decode_image(png, "tiny.png");
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().str(),
+              "tiny.png: truncated or corrupt png: header declares 4096x4096 (16777216 pixels) but a 61-byte file holds "
+              "at most 12288 (zlib inflates at most 1032:1 and each of its rows needs 16385 bytes)");
+}
+
+TEST(HostileImage, RealJpegWithItsFrameHeaderEnlargedIsRefusedByTheHuffmanBound) {
+    MD3R_REQUIRE_BASEOA();
+    Vfs vfs;
+    ASSERT_TRUE(vfs.mount_base(md3r::test::baseoa_path()).ok());
+    auto jpgs = vfs.list("textures/base_trim", ".jpg");
+    ASSERT_FALSE(jpgs.empty());
+    auto bytes = vfs.read(jpgs.front());
+    ASSERT_TRUE(bytes.ok()) << bytes.error().str();
+    std::vector<std::byte> b = *bytes;
+    // The frame header (SOF0..SOF2): FF Cn, length(2), precision(1), height(2), width(2).
+    size_t sof = 0;
+    for (size_t i = 2; i + 9 < b.size() && !sof; ++i)
+        if (b[i] == std::byte(0xff) && (b[i + 1] == std::byte(0xc0) || b[i + 1] == std::byte(0xc1) ||
+                                        b[i + 1] == std::byte(0xc2)))
+            sof = i;
+    ASSERT_NE(sof, 0u);
+    for (size_t k : {sof + 5, sof + 7}) {  // 8000 = 0x1f40 rows and columns
+        b[k] = std::byte(0x1f);
+        b[k + 1] = std::byte(0x40);
+    }
+    auto r = decode_image(b, "stretched.jpg");
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().str(), "stretched.jpg: truncated or corrupt jpg: header declares 8000x8000 (64000000 pixels) but a " +
+                                   std::to_string(b.size()) + "-byte file holds at most " + std::to_string(b.size() * 512) +
+                                   " (Huffman-coded JPEG needs at least 1 bit per 8x8 block, 512 pixels per byte)");
+}
+
 }  // namespace

@@ -377,4 +377,21 @@ TEST(ImageReader, EveryPlayerPakImageDecodes) {
 }
 
 }  // namespace
+// The encoded-size bounds (encoded_size.h) must never refuse a real file: flat images compress the
+// most, and both stay inside the bounds.
+TEST(ImageReader, FlatImagesCompressedAsFarAsTheEncodersGoStillDecode) {
+    std::vector<uint8_t> flat(2048 * 2048 * 3, 77);
+    auto png = encode("png", 2048, 2048, 3, OIIO::TypeDesc::UINT8, flat.data());
+    auto p = decode_image(png, "flat.png", {});
+    ASSERT_TRUE(p.ok()) << p.error().str();
+    EXPECT_EQ(p->width, 2048);
+    auto jpg = encode("jpeg", 2048, 2048, 3, OIIO::TypeDesc::UINT8, flat.data(), 50);
+    auto j = decode_image(jpg, "flat.jpg", {});
+    ASSERT_TRUE(j.ok()) << j.error().str();
+    EXPECT_EQ(j->height, 2048);
+    // Both really are highly compressed (else the test would not exercise the bounds).
+    EXPECT_LT(png.size(), 2048u * 2048u * 3u / 200u);
+    EXPECT_LT(jpg.size(), 2048u * 2048u / 32u);  // > 32 pixels per byte (the bound: 512)
+}
+
 }  // namespace md3r
