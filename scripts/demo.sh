@@ -11,6 +11,6 @@ mkdir -p "$root/out"
 "$exe" info sergei
 "$exe" export sergei --legs LEGS_RUN --torso TORSO_STAND --time 0.5 --out "$root/out/sergei-run.glb"
 "$exe" preview sergei --legs LEGS_RUN --time 0.4 --spp 32 --res 480x360 --out "$root/out/sergei-preview.exr"
-"$exe" render "$root/scenes/turntable.toml"
+"$exe" render "$root/scenes/turntable.toml" --out "$root/out/turntable/turntable.####.exr"
 "$exe" contact-sheet "$root/out/turntable/turntable.####.exr" --out "$root/out/turntable-sheet.png"
 echo "demo: outputs in $root/out/ (turntable frames in out/turntable/, contact sheet out/turntable-sheet.png)"

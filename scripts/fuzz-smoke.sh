@@ -4,6 +4,7 @@
 # crash, leak, timeout, out-of-memory or invariant failure. Usage: scripts/fuzz-smoke.sh [seconds] [build-dir]
 # Default build dir: <repo>/build-fuzz-smoke (fresh dirs work; an existing one is reused).
 set -euo pipefail
+{ # the whole script is parsed before it runs, so editing it during a long run is safe
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 secs="${1:-20}"
 export MD3R_FUZZ_BUILD="${2:-$root/build-fuzz-smoke}"
@@ -19,3 +20,4 @@ if [ "$status" -ne 0 ]; then
   done
 fi
 exit "$status"
+}

@@ -5,11 +5,14 @@
 # Usage: scripts/fuzz.sh [seconds-per-fuzzer (default 60)] [fuzzer names... (default: all)]
 # Names: md3 animation_cfg skin shader scene pk3 image.
 # Env: MD3R_FUZZ_BUILD (build dir, default <repo>/build-fuzz), MD3R_BASEOA (OpenArena baseoa folder),
-#      MD3R_FUZZ_JOBS (parallel fuzzers, default 1, at most 2), MD3R_JOBS (build jobs, default 2).
+#      MD3R_FUZZ_JOBS (parallel fuzzers, default 1, at most 2), MD3R_JOBS (build jobs, default 2),
+#      MD3R_FUZZ_TIMEOUT (seconds per input before libFuzzer reports a hang, default 10; raise it for
+#      long runs under nice, where a starved process can exceed 10 s of wall time on a fast input).
 # Every run appends one row per fuzzer to <build>/ledger.tsv (date, commit, fuzzer, seconds, executions,
 # cov, ft, result) and the summary prints the totals over the ledger: the executions of all runs.
 # Exit status: 0 when no fuzzer found anything, 1 otherwise (artifacts in build-fuzz/artifacts/<name>/).
 set -euo pipefail
+{ # the whole script is parsed before it runs, so editing it during a long run is safe
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 secs="${1:-60}"; shift || true
 all=(md3 animation_cfg skin shader scene pk3 image)
@@ -27,14 +30,18 @@ if [ ! -f "$bdir/CMakeCache.txt" ]; then
     -DMD3R_SANITIZE=ON -DMD3R_FUZZ=ON -DMD3R_BUILD_BENCH=OFF >"$bdir.configure.log" 2>&1 \
     || { cat "$bdir.configure.log" >&2; exit 2; }
   rm -f "$bdir.configure.log"
+else
+  cmake "$bdir" >/dev/null  # re-glob (new targets, e.g. after a pull)
 fi
-targets=(); for n in "${names[@]}"; do targets+=("fuzz_$n"); done
+targets=(make_fuzz_seeds); for n in "${names[@]}"; do targets+=("fuzz_$n"); done
 cmake --build "$bdir" --target "${targets[@]}" -j "${MD3R_JOBS:-2}" >"$bdir/fuzz-build.log" 2>&1 \
   || { tail -40 "$bdir/fuzz-build.log" >&2; exit 2; }
 
 # 2. seeds: a few real files per format from the installed pk3s (skipped when the data is missing),
-#    plus the small synthetic seeds committed in tests/fuzz/seeds/<name>/.
+#    the unit-test fixtures (make_fuzz_seeds: builder MD3s, zip-builder pk3s, hand-made TGAs), plus
+#    the small synthetic seeds committed in tests/fuzz/seeds/<name>/.
 corpus="$bdir/corpus"
+"$bdir/tests/fuzz/make_fuzz_seeds" "$corpus" >/dev/null
 pk3s=(); [ -d "$baseoa" ] && for p in "$baseoa"/*.pk3; do [ -f "$p" ] && pk3s+=("$p"); done
 # extract <name> <regex> <max size> <count> [prefix byte]: the <count> smallest matching entries.
 extract() {
@@ -87,7 +94,7 @@ run_one() {
   [ -d "$root/tests/fuzz/seeds/$n" ] && extra+=("$root/tests/fuzz/seeds/$n")
   ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=1}" \
   UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}" \
-    "$bdir/tests/fuzz/fuzz_$n" -max_total_time="$secs" -rss_limit_mb=2048 -timeout=10 -max_len="$(max_len "$n")" \
+    "$bdir/tests/fuzz/fuzz_$n" -max_total_time="$secs" -rss_limit_mb=2048 -timeout="${MD3R_FUZZ_TIMEOUT:-10}" -max_len="$(max_len "$n")" \
       -print_final_stats=1 -artifact_prefix="$bdir/artifacts/$n/" "$corpus/$n" "${extra[@]}" >"$log" 2>&1 || rc=$?
   echo "$rc" >"$bdir/fuzz-$n.rc"
 }
@@ -123,8 +130,9 @@ for n in "${names[@]}"; do
     "${ft:-0}" "${result%% *}" >>"$bdir/ledger.tsv"
 done
 echo "totals over $bdir/ledger.tsv (all runs):"
-awk -F'\t' '{ e[$3] += $5; r[$3]++; if ($6 > c[$3]) c[$3] = $6; if ($8 != "ok") f[$3]++ }
+awk -F'\t' '{ e[$3] += $5; r[$3]++; if ($6 > c[$3]) c[$3] = $6; if ($8 ~ /^FINDING/) f[$3]++ }
   END { for (n in e) printf "  %-14s %12d executions in %d runs, max cov %d, findings %d\n", n, e[n], r[n], c[n], f[n] + 0 }' \
   "$bdir/ledger.tsv" | sort
 echo "fuzz.sh: $(( $(date +%s) - start ))s of fuzzing" >&2
 exit $status
+}

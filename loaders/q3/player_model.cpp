@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 
+#include "loaders/q3/file_limits.h"
 #include "loaders/q3/player_files.h"
 #include "loaders/vfs/vfs.h"
 
@@ -24,10 +25,12 @@ void resolve_materials(PlayerPart& part, const Skin* skin, const Vfs& vfs, const
     for (const Md3Surface& s : part.model.surfaces) {
         std::string value;
         bool have = false;
+        SourceLoc where{part.vpath};
         if (skin) {
             if (const SkinEntry* e = skin->find(s.name)) {
                 value = e->shader;
                 have = true;
+                where = SourceLoc::at_line(part.skin_path, e->line);
             } else {
                 diags.warn(SourceLoc{part.skin_path, -1, 0, 0},
                            "surface '" + s.name + "' has no skin entry (engine draws default grey)");
@@ -38,7 +41,7 @@ void resolve_materials(PlayerPart& part, const Skin* skin, const Vfs& vfs, const
         }
         SurfaceMaterial m;
         if (have && !value.empty()) {
-            m = resolve_surface_material(value, shaders, vfs, diags);
+            m = resolve_surface_material(value, shaders, vfs, diags, where);
         } else {
             m.kind = SurfaceMaterial::Kind::DefaultGrey;
             m.note = have ? "empty skin value: default grey" : "no skin entry: default grey";
@@ -58,7 +61,7 @@ Expected<PlayerPart> load_part(const Vfs& vfs, const ShaderLibrary& shaders, con
         return part;
     }
     part.skin_path = skin_path;
-    MD3R_TRY(std::string text, vfs.read_text(skin_path));
+    MD3R_TRY(std::string text, vfs.read_text(skin_path, kMaxSkinFileBytes));
     MD3R_TRY(Skin skin, parse_skin(text, skin_path, diags));
     resolve_materials(part, &skin, vfs, shaders, diags);
     return part;
@@ -67,7 +70,7 @@ Expected<PlayerPart> load_part(const Vfs& vfs, const ShaderLibrary& shaders, con
 }  // namespace
 
 Expected<Md3Model> load_md3(const Vfs& vfs, const std::string& vpath, const Md3Options& options, Diagnostics& diags) {
-    MD3R_TRY(std::vector<std::byte> bytes, vfs.read(vpath));
+    MD3R_TRY(std::vector<std::byte> bytes, vfs.read(vpath, options.max_file_bytes));
     return read_md3(bytes, vpath, options, diags);
 }
 
@@ -124,7 +127,7 @@ Expected<PlayerModel> load_player(const Vfs& vfs, const ShaderLibrary& shaders, 
                    "head has " + std::to_string(pm.head.model.num_frames) + " frames; drawn at frame 0 like the engine");
 
     pm.animation_cfg_path = files->animation_cfg;
-    MD3R_TRY(std::string cfg, vfs.read_text(files->animation_cfg));
+    MD3R_TRY(std::string cfg, vfs.read_text(files->animation_cfg, kMaxAnimationCfgFileBytes));
     MD3R_TRY(pm.anims, parse_animation_cfg(cfg, files->animation_cfg, diags, o.anim));
     if (auto r = check_frame_ranges(pm.anims, pm.lower.model.num_frames, pm.upper.model.num_frames,
                                     files->animation_cfg);

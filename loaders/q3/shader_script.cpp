@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "loaders/q3/com_tokenizer.h"
+#include "loaders/q3/file_limits.h"
 #include "loaders/q3/text_util.h"
 #include "loaders/vfs/vfs.h"
 
@@ -302,7 +303,7 @@ ShaderLibrary load_shader_library(const Vfs& vfs, Diagnostics& diags) {
     for (auto it = files.rbegin(); it != files.rend(); ++it) {
         std::string path = *it;
         if (path.find('/') == std::string::npos) path = "scripts/" + path;  // list() may return bare names
-        auto text = vfs.read_text(path);
+        auto text = vfs.read_text(path, kMaxShaderScriptFileBytes);
         if (!text) {
             diags.warn(SourceLoc::at_line(path, 0), "cannot read shader script: " + text.error().str());
             continue;

@@ -1,5 +1,7 @@
 // loaders/q3/surface_material.cpp — skin value -> render class, following R_FindShader,
 // ParseStage (a missing stage image drops that stage and all later ones) and md3-format.md (g).
+// Texture names the VFS refuses outright (.., drive letters, NUL, overlong) are not "missing": the
+// surface gets the default grey texture and a warning naming the path.
 #include "loaders/q3/surface_material.h"
 
 #include <optional>
@@ -23,6 +25,19 @@ std::string clean(std::string_view p) {
         if (c == '\\') c = '/';
     size_t i = s.find_first_not_of('/');
     return i == std::string::npos ? std::string() : s.substr(i);
+}
+
+// A texture name the VFS can never serve (".." components, drive letters, NUL bytes, overlong):
+// the error naming it, or nullopt for a well-formed name. A leading '/' is fine (the engine drops it,
+// so "/etc/passwd" is the virtual path "etc/passwd" inside the mounts).
+std::optional<Error> refused_texture_path(std::string_view requested_raw) {
+    auto norm = normalize_vpath(requested_raw);
+    if (norm.ok()) return std::nullopt;
+    return norm.error();
+}
+
+std::string default_grey_warning(const Error& refused) {
+    return "texture path refused (" + refused.str() + "): the surface is drawn with the default grey texture";
 }
 
 std::optional<std::string> resolve_checked(std::string_view requested_raw, const Vfs& vfs, Diagnostics& diags,
@@ -78,6 +93,12 @@ SurfaceMaterial resolve_surface_material(std::string_view skin_value, const Shad
     const ShaderDef* def = shaders.find(stripped);
 
     if (!def) {
+        if (auto refused = refused_texture_path(skin_value)) {
+            m.kind = Kind::DefaultGrey;
+            m.note = "default grey: " + default_grey_warning(*refused);
+            diags.warn(where, default_grey_warning(*refused));
+            return m;
+        }
         auto img = resolve_checked(skin_value, vfs, diags, where);
         if (!img) {
             m.kind = Kind::Hidden;
@@ -105,6 +126,17 @@ SurfaceMaterial resolve_surface_material(std::string_view skin_value, const Shad
         if (st.map.empty()) continue;
         std::string img = st.map;
         if (!is_special_map(st.map)) {
+            // A hostile name in a script makes the whole surface the visible default, not a silent hole.
+            if (auto refused = refused_texture_path(st.map)) {
+                SurfaceMaterial grey;
+                grey.kind = Kind::DefaultGrey;
+                grey.shader_name = def->name;
+                const std::string msg = "shader '" + def->name + "' stage " + std::to_string(i + 1) + ": " +
+                                        default_grey_warning(*refused);
+                grey.note = "default grey: " + msg;
+                diags.warn(where, msg);
+                return grey;
+            }
             auto r = resolve_checked(st.map, vfs, diags, where);
             if (!r) {
                 dropped = "stage " + std::to_string(i + 1) + " image '" + st.map + "' missing: it and later stages dropped";

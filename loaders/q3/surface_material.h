@@ -40,7 +40,10 @@ struct SurfaceMaterial {
 // Resolve one skin value. Script shaders (by the name without extension, case-insensitive) win
 // over a same-named image; otherwise the image is looked up with Vfs::resolve_image. Missing
 // image -> Hidden; empty value -> DefaultGrey. Case mismatches and extension fallbacks are
-// reported as info on `where`.
+// reported as info on `where`. A texture name that no VFS can serve (normalize_vpath refuses it:
+// ".." components, a drive letter, a NUL byte, longer than 255 characters), as the skin value or as
+// a script stage's map, makes the surface DefaultGrey with a warning on `where`:
+// "texture path refused (<path>: <reason>): the surface is drawn with the default grey texture".
 SurfaceMaterial resolve_surface_material(std::string_view skin_value, const ShaderLibrary& shaders, const Vfs& vfs,
                                          Diagnostics& diags, const SourceLoc& where = {});
 

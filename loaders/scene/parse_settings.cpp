@@ -136,6 +136,7 @@ void parse_output(TableReader& r, const SceneFrames& frames, SceneOutput& out) {
                                std::string(ext) + "\")");
             return false;
         }
+        if (!check_output_pattern(s, loc, "output." + key, ctx)) return false;
         if (!ends_with_ci(s, ext)) {
             ctx.error(loc, "output." + key + " '" + s + "' must end in " + std::string(ext));
             return false;

@@ -185,8 +185,18 @@ Expected<void> set_frames(SceneDesc& scene, int start, int end) {
     return apply_all(scene, {"frames.start=" + std::to_string(start), "frames.end=" + std::to_string(end)});
 }
 
+// The CLI's own output flag (--out): the user typed it, so it may point anywhere. A relative pattern
+// means "relative to the scene folder" (like output.path); one that climbs out of that folder is made
+// absolute here so the scene-file rule (relative outputs stay inside) does not refuse it. NUL bytes
+// and overlong patterns are still refused by parse_output.
 Expected<void> set_output_path(SceneDesc& scene, const std::string& pattern) {
-    return apply_all(scene, {"output.path=" + toml_quote(pattern)});
+    std::string value = pattern;
+    const std::filesystem::path p(pattern);
+    if (!pattern.empty() && !p.is_absolute()) {
+        const std::filesystem::path rel = p.lexically_normal();
+        if (!rel.empty() && *rel.begin() == "..") value = (scene.scene_dir / rel).lexically_normal().string();
+    }
+    return apply_all(scene, {"output.path=" + toml_quote(value)});
 }
 
 Expected<void> set_threads(SceneDesc& scene, int threads) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <fstream>
 #include <optional>
 
 #include "loaders/scene/scene_overrides.h"
@@ -14,8 +15,6 @@ namespace md3r {
 using namespace scene_detail;
 
 namespace {
-
-constexpr size_t kMaxSceneBytes = 16u << 20;
 
 const toml::table* section(TableReader& top, const char* name) {
     const toml::node* n = top.take(name);
@@ -137,8 +136,9 @@ Expected<SceneDesc> build_scene(std::string_view text, std::string_view file_nam
     s.overrides = overrides;
 
     try {
-        if (text.size() > kMaxSceneBytes) {
-            ctx.error(SourceLoc{ctx.file}, "scene file is larger than 16 MiB");
+        if (text.size() > kMaxSceneFileBytes) {
+            ctx.error(SourceLoc{ctx.file}, "scene file is " + std::to_string(text.size()) + " bytes, more than the " +
+                                               std::to_string(kMaxSceneFileBytes) + "-byte limit");
         } else {
             toml::table root;
             bool parsed = false;
@@ -183,6 +183,21 @@ Expected<SceneDesc> build_scene(std::string_view text, std::string_view file_nam
 Expected<SceneDesc> parse_scene(std::string_view text, std::string_view file_name,
                                 const std::filesystem::path& scene_dir, std::vector<Error>* all_errors) {
     return build_scene(text, file_name, scene_dir, {}, all_errors);
+}
+
+Expected<std::string> read_scene_file(const std::filesystem::path& path) {
+    const SourceLoc where{path.string()};
+    std::error_code ec;
+    const uint64_t size = std::filesystem::file_size(path, ec);
+    if (ec) return fail(where, "cannot read scene file: " + ec.message());
+    if (size > kMaxSceneFileBytes)
+        return fail(where, "scene file is " + std::to_string(size) + " bytes, more than the " +
+                               std::to_string(kMaxSceneFileBytes) + "-byte limit");
+    std::ifstream f(path, std::ios::binary);
+    std::string text(static_cast<size_t>(size), '\0');
+    if (!f || !f.read(text.data(), static_cast<std::streamsize>(size)))
+        return fail(where, "cannot read scene file");
+    return text;
 }
 
 std::string format_errors(const std::vector<Error>& errors) {

@@ -7,6 +7,7 @@
 // the scene is re-validated as a whole, and the SceneDesc is left unchanged on error.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -23,6 +24,13 @@ namespace md3r {
 Expected<SceneDesc> parse_scene(std::string_view text, std::string_view file_name,
                                 const std::filesystem::path& scene_dir,
                                 std::vector<Error>* all_errors = nullptr);
+
+// The largest scene file read or parsed (16 MiB).
+inline constexpr uint64_t kMaxSceneFileBytes = 16u << 20;
+
+// Reads a scene file's text, refusing files over kMaxSceneFileBytes from their size before reading:
+// "big.toml: scene file is N bytes, more than the 16777216-byte limit".
+Expected<std::string> read_scene_file(const std::filesystem::path& path);
 
 // One error per line, "file:line:col: message".
 std::string format_errors(const std::vector<Error>& errors);
@@ -47,6 +55,8 @@ Expected<void> apply_override(SceneDesc& scene, std::string_view key_eq_value);
 Expected<void> set_spp(SceneDesc& scene, int spp);
 Expected<void> set_resolution(SceneDesc& scene, int width, int height);
 Expected<void> set_frames(SceneDesc& scene, int start, int end);
+// --out: like output.path (relative = relative to the scene folder), except that a relative pattern
+// climbing out of the scene folder is allowed (made absolute); NUL bytes / overlong still refused.
 Expected<void> set_output_path(SceneDesc& scene, const std::string& pattern);
 Expected<void> set_threads(SceneDesc& scene, int threads);
 

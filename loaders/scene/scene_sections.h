@@ -31,10 +31,22 @@ std::optional<SceneTarget> parse_target(const toml::node& n, const std::string& 
 bool check_character_name(const std::string& name, const SourceLoc& loc, const std::string& what,
                           const SceneDesc& scene, ParseCtx& ctx);
 
+// Bounds on any typed path (bytes): the whole path (PATH_MAX) and one component (NAME_MAX).
+inline constexpr size_t kMaxPathChars = 4096;
+inline constexpr size_t kMaxComponentChars = 255;
+
+// Error (located at `loc`, `what` names the key) for a NUL byte or an overlong path/component.
+bool check_path_text(const std::string& typed, const SourceLoc& loc, const std::string& what, ParseCtx& ctx);
+
 // A user-typed input path (asset, prop, environment map): absolute paths are kept as typed
-// (normalized); relative ones are resolved against the scene folder and must stay inside it.
+// (normalized); relative ones are resolved against the scene folder and must stay inside it,
+// also after following symbolic links.
 std::optional<std::filesystem::path> resolve_input_path(const std::string& typed, const SourceLoc& loc,
                                                         const std::string& what, ParseCtx& ctx);
+
+// An output pattern (output.path / preview_path): check_path_text, and a relative pattern must not
+// climb out of the scene folder (lexically). Absolute patterns may point anywhere.
+bool check_output_pattern(const std::string& typed, const SourceLoc& loc, const std::string& what, ParseCtx& ctx);
 
 // "####" run or printf "%d" / "%0Nd" present.
 bool has_frame_placeholder(const std::string& pattern);

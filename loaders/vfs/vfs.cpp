@@ -118,7 +118,7 @@ Expected<void> Vfs::mount_base(const fs::path& dir) {
 
 bool Vfs::exists(std::string_view vpath) const { return impl_->find(vpath).entry != nullptr; }
 
-Expected<std::vector<std::byte>> Vfs::read(std::string_view vpath) const {
+Expected<std::vector<std::byte>> Vfs::read(std::string_view vpath, uint64_t max_bytes) const {
     MD3R_TRY(std::string norm, normalize_vpath(vpath, impl_->limits));
     const std::string key = vfs_detail::lower(norm);
     Impl::Hit hit = impl_->find_key(key);
@@ -130,11 +130,13 @@ Expected<std::vector<std::byte>> Vfs::read(std::string_view vpath) const {
         }
         return fail(where, "file not found in " + std::to_string(impl_->mounts.size()) + " mounted source(s)");
     }
-    return hit.source->read(*hit.entry, impl_->limits);
+    VfsLimits limits = impl_->limits;
+    limits.max_entry_bytes = std::min(limits.max_entry_bytes, max_bytes);
+    return hit.source->read(*hit.entry, limits);
 }
 
-Expected<std::string> Vfs::read_text(std::string_view vpath) const {
-    MD3R_TRY(std::vector<std::byte> bytes, read(vpath));
+Expected<std::string> Vfs::read_text(std::string_view vpath, uint64_t max_bytes) const {
+    MD3R_TRY(std::vector<std::byte> bytes, read(vpath, max_bytes));
     return std::string(reinterpret_cast<const char*>(bytes.data()), bytes.size());
 }
 

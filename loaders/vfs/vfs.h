@@ -62,8 +62,10 @@ public:
     bool exists(std::string_view vpath) const;
     // Errors: "<path as given>: file not found ...", or located at the archive/real path:
     // "evil.pk3: entry 'models/x.md3': 4294967296 bytes exceeds the 268435456-byte limit".
-    Expected<std::vector<std::byte>> read(std::string_view vpath) const;
-    Expected<std::string> read_text(std::string_view vpath) const;
+    // `max_bytes` lowers the size limit for this read (per-kind caps: skins, shader scripts, MD3s),
+    // checked from the declared size before anything is allocated, with the same message shape.
+    Expected<std::vector<std::byte>> read(std::string_view vpath, uint64_t max_bytes = UINT64_MAX) const;
+    Expected<std::string> read_text(std::string_view vpath, uint64_t max_bytes = UINT64_MAX) const;
     // The highest-priority existing file for a texture name: the name as given, then with its
     // extension replaced by tga, jpg, jpeg, png in that order. Returns the matched virtual path
     // with the case as stored in the archive/folder.

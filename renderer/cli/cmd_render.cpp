@@ -35,16 +35,14 @@ struct RenderArgs {
 
 // Scene file + CLI overrides → SceneDesc, or all errors printed and exit 2.
 bool load_scene(const RenderArgs& a, SceneDesc& out) {
-    std::ifstream f(a.scene, std::ios::binary);
-    if (!f) {
-        std::cerr << "md3render render: cannot read scene file '" << a.scene << "'\n";
+    auto text = read_scene_file(a.scene);
+    if (!text) {
+        std::cerr << "md3render render: " << text.error().str() << "\n";
         return false;
     }
-    std::stringstream ss;
-    ss << f.rdbuf();
     std::filesystem::path p = std::filesystem::absolute(a.scene);
     std::vector<Error> errors;
-    auto scene = parse_scene(ss.str(), p.filename().string(), p.parent_path(), &errors);
+    auto scene = parse_scene(*text, p.filename().string(), p.parent_path(), &errors);
     if (!scene) {
         if (errors.empty()) errors.push_back(scene.error());
         std::cerr << format_errors(errors);
@@ -61,7 +59,8 @@ bool load_scene(const RenderArgs& a, SceneDesc& out) {
         int w = 0, h = 0;
         if (!check(parse_resolution(a.res, w, h)) || !check(set_resolution(*scene, w, h))) return false;
     }
-    if (!a.out.empty() && !check(set_output_path(*scene, a.out))) return false;
+    // --out is the user's own path: relative to the current directory (as for farm commands).
+    if (!a.out.empty() && !check(set_output_path(*scene, std::filesystem::absolute(a.out).string()))) return false;
     out = std::move(*scene);
     return true;
 }

@@ -19,11 +19,8 @@ namespace fs = std::filesystem;
 Expected<FarmScene> load_farm_scene(const fs::path& scene_file) {
     std::error_code ec;
     const fs::path abs = fs::absolute(scene_file, ec);
-    std::ifstream in(abs, std::ios::binary);
-    if (!in) return fail(SourceLoc{scene_file.string()}, "cannot read the scene file");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    MD3R_TRY(SceneDesc desc, parse_scene(ss.str(), scene_file.filename().string(), abs.parent_path()));
+    MD3R_TRY(std::string text, read_scene_file(abs));
+    MD3R_TRY(SceneDesc desc, parse_scene(text, scene_file.filename().string(), abs.parent_path()));
     return FarmScene{std::move(desc), abs};
 }
 

@@ -1,7 +1,9 @@
 # tests/fuzz — libFuzzer entry points, one per parser (built only with -DMD3R_FUZZ=ON and clang).
 # Configure with -DMD3R_SANITIZE=ON -DMD3R_FUZZ=ON (scripts/fuzz.sh does): the top level then builds
-# every module with ASan+UBSan; here the module libraries also get -fsanitize=fuzzer-no-link so
-# libFuzzer sees their coverage, and each fuzzer links -fsanitize=fuzzer,address,undefined.
+# every module with ASan+UBSan; here the loader modules (the only ones the fuzzers link) also get
+# -fsanitize=fuzzer-no-link so libFuzzer sees their coverage, and each fuzzer links
+# -fsanitize=fuzzer,address,undefined. The unit tests in the same build dir link the same modules
+# (the sanitizer runtime supplies no-op coverage hooks), so scripts/sanitize.sh builds them once.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "MD3R_FUZZ=ON needs clang (configure with CC=clang CXX=clang++)")
 endif()
@@ -12,7 +14,9 @@ endif()
 get_property(_mods GLOBAL PROPERTY MD3R_MODULES)
 foreach(m ${_mods})
   get_target_property(_type ${m} TYPE)
-  if(_type STREQUAL "STATIC_LIBRARY")
+  get_target_property(_dir ${m} SOURCE_DIR)
+  string(FIND "${_dir}/" "${PROJECT_SOURCE_DIR}/loaders/" _pos)
+  if(_type STREQUAL "STATIC_LIBRARY" AND _pos EQUAL 0)
     target_compile_options(${m} PRIVATE -fsanitize=fuzzer-no-link)
   endif()
 endforeach()
@@ -35,3 +39,8 @@ foreach(f ${_fuzzers})
   target_link_options(fuzz_${f} PRIVATE -fsanitize=fuzzer,address,undefined)
   add_dependencies(md3r_fuzzers fuzz_${f})
 endforeach()
+
+# The unit-test fixtures (MD3 builder, zip builder, hand-made TGAs) written as seeds by scripts/fuzz.sh.
+add_executable(make_fuzz_seeds ${CMAKE_CURRENT_SOURCE_DIR}/make_fuzz_seeds.cpp)
+target_link_libraries(make_fuzz_seeds PRIVATE md3r_test_support)
+add_dependencies(md3r_fuzzers make_fuzz_seeds)

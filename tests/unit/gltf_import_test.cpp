@@ -252,6 +252,20 @@ TEST(GltfImport, EnforcesVertexAndFileSizeLimits) {
         << scene2.error().str();
 }
 
+TEST(GltfImport, EnforcesTheTriangleLimitOverInstances) {
+    const fs::path file = write_triangle_scene("gltf_tri_limit", R"("scenes":[{"nodes":[0,1]}],
+        "nodes":[{"mesh":0},{"mesh":0}])");
+    Diagnostics diag;
+    GltfLimits limits;
+    limits.max_triangles = 1;  // two instances of a 1-triangle mesh
+    auto scene = read_gltf(file, limits, diag);
+    ASSERT_FALSE(scene.ok());
+    EXPECT_EQ(scene.error().str(), "prop.gltf: more than 1 triangles (limit)");
+    limits.max_triangles = 2;
+    auto ok = read_gltf(file, limits, diag);
+    ASSERT_TRUE(ok.ok()) << ok.error().str();
+}
+
 TEST(GltfImport, IgnoresNodeCycles) {
     const fs::path file = write_triangle_scene("gltf_cycle", R"("scenes":[{"nodes":[0]}],
         "nodes":[{"mesh":0,"children":[1]},{"children":[0]}])");

@@ -1,4 +1,5 @@
-// tests/unit/output_atomic_test.cpp — write_file_atomic failure semantics, modes, stale temp cleanup.
+// tests/unit/output_atomic_test.cpp — write_file_atomic failure semantics, modes, stale temp cleanup,
+// and final paths that are symbolic links (replaced, never written through).
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -123,6 +124,43 @@ TEST(OutputAtomic, CleansOnlyStaleTempFilesOfMatchingNames) {
     EXPECT_EQ(count_entries(dir), 5u);
     EXPECT_EQ(clean_stale_temp_files(dir, "*"), 1u);  // now the preview temp goes too
     EXPECT_EQ(clean_stale_temp_files(dir / "missing"), 0u);
+}
+
+// A hostile (or stale) symlink at the output name must not redirect the write: rename(2) replaces the
+// link itself, so the file it pointed at keeps its bytes and the output is a regular file.
+TEST(OutputAtomic, SymlinkAtTheFinalPathIsReplacedNotWrittenThrough) {
+    const auto dir = test::scratch_dir("output_atomic_symlink");
+    fs::create_directories(dir / "outside");
+    fs::create_directories(dir / "renders");
+    const fs::path victim = dir / "outside" / "victim.txt";
+    ASSERT_TRUE(write_text(victim, "precious").ok());
+    const fs::path final_path = dir / "renders" / "frame_0001.exr";
+    fs::create_symlink(victim, final_path);
+    ASSERT_TRUE(fs::is_symlink(fs::symlink_status(final_path)));
+
+    auto r = write_file_atomic(final_path, [](const fs::path& tmp) { return write_text(tmp, "rendered"); });
+    ASSERT_TRUE(r.ok()) << r.error().str();
+    EXPECT_EQ(test::read_text(victim), "precious");
+    EXPECT_FALSE(fs::is_symlink(fs::symlink_status(final_path)));
+    EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(final_path)));
+    EXPECT_EQ(test::read_text(final_path), "rendered");
+}
+
+TEST(OutputAtomic, FailedWriteLeavesASymlinkAtTheFinalPathAndItsTargetAlone) {
+    const auto dir = test::scratch_dir("output_atomic_symlink_fail");
+    const fs::path victim = dir / "victim.txt";
+    ASSERT_TRUE(write_text(victim, "precious").ok());
+    const fs::path final_path = dir / "out" / "f.exr";
+    fs::create_directories(final_path.parent_path());
+    fs::create_symlink(victim, final_path);
+    auto r = write_file_atomic(final_path, [](const fs::path& tmp) -> Expected<void> {
+        (void)write_text(tmp, "partial");
+        return fail(SourceLoc{tmp.string()}, "encoder failed");
+    });
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(test::read_text(victim), "precious");
+    EXPECT_TRUE(fs::is_symlink(fs::symlink_status(final_path)));
+    EXPECT_EQ(count_entries(final_path.parent_path()), 1u);  // temp file removed
 }
 
 }  // namespace
