@@ -5,7 +5,7 @@
 # gtest binaries and the fuzzers link them. CI runs this after the Release suite (scripts/test.sh with
 # MD3R_SANITIZE_CI=1). Any sanitizer report, test failure or fuzzer finding makes it exit non-zero.
 # Usage: scripts/sanitize.sh [build-dir]. Env: MD3R_FUZZ_SMOKE_SECONDS (per fuzzer, default 20; 0 skips),
-# MD3R_JOBS (parallel build/test jobs, default nproc).
+# MD3R_JOBS (parallel build/test jobs, default nproc), MD3R_FUZZ_JOBS (fuzzers at once, default MD3R_JOBS).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bdir="${1:-$root/build-asan}"
@@ -22,6 +22,7 @@ export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 secs="${MD3R_FUZZ_SMOKE_SECONDS:-20}"
 if [ "$secs" -gt 0 ]; then
   unset ASAN_OPTIONS UBSAN_OPTIONS  # fuzz.sh sets the fuzzers' own
+  export MD3R_FUZZ_JOBS="${MD3R_FUZZ_JOBS:-$jobs}"  # fuzzers side by side (fuzz.sh caps it at 2)
   "$root/scripts/fuzz-smoke.sh" "$secs" "$bdir"
 fi
 echo "sanitize: whole suite and fuzz smoke passed under ASan + UBSan"
