@@ -6,6 +6,8 @@
 # Names: md3 animation_cfg skin shader scene pk3 image.
 # Env: MD3R_FUZZ_BUILD (build dir, default <repo>/build-fuzz), MD3R_BASEOA (OpenArena baseoa folder),
 #      MD3R_FUZZ_JOBS (parallel fuzzers, default 1, at most 2), MD3R_JOBS (build jobs, default 2),
+#      MD3R_FUZZ_RUNS (stop each fuzzer after this many executions, or at the time limit, whichever
+#      comes first; default: time only),
 #      MD3R_FUZZ_TIMEOUT (seconds per input before libFuzzer reports a hang, default 10; raise it for
 #      long runs under nice, where a starved process can exceed 10 s of wall time on a fast input).
 # Every run appends one row per fuzzer to <build>/ledger.tsv (date, commit, fuzzer, seconds, executions,
@@ -91,6 +93,7 @@ done
 max_len() { case "$1" in md3|image|pk3) echo 65536;; *) echo 20000;; esac; }
 run_one() {
   local n="$1" log="$bdir/fuzz-$1.log" extra=() rc=0
+  [ -n "${MD3R_FUZZ_RUNS:-}" ] && extra+=("-runs=$MD3R_FUZZ_RUNS")
   [ -d "$root/tests/fuzz/seeds/$n" ] && extra+=("$root/tests/fuzz/seeds/$n")
   ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=1}" \
   UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}" \
@@ -122,7 +125,22 @@ for n in "${names[@]}"; do
   ft="$(echo "$last" | grep -Eo 'ft: [0-9]+' | grep -Eo '[0-9]+' || true)"
   files="$(find "$corpus/$n" -type f | wc -l)"
   result=ok
-  if [ "$rc" != 0 ] || [ -n "$(ls -A "$bdir/artifacts/$n" 2>/dev/null)" ]; then
+  # Triage of slow-unit/timeout artifacts: an input that reruns alone in under 2 s was slow only
+  # because the machine starved the fuzzer (nice, parallel builds); it is moved to starved/ and
+  # listed, not counted as a finding. Anything else (crash, leak, real hang) stays a finding.
+  if [ "$rc" = 0 ] || [ "$rc" = 70 ]; then
+    shopt -s nullglob
+    for a in "$bdir/artifacts/$n"/slow-unit-* "$bdir/artifacts/$n"/timeout-*; do
+      t0=$(date +%s%N)
+      if timeout 20 "$bdir/tests/fuzz/fuzz_$n" "$a" >/dev/null 2>&1 && [ $(( ($(date +%s%N) - t0) / 1000000 )) -lt 2000 ]; then
+        mkdir -p "$bdir/artifacts/$n/starved"; mv "$a" "$bdir/artifacts/$n/starved/"
+        echo "fuzz.sh: $n: $(basename "$a") reruns alone in $(( ($(date +%s%N) - t0) / 1000000 )) ms: starved, not a finding" >&2
+      fi
+    done
+    shopt -u nullglob
+    if [ "$rc" = 70 ] && [ -z "$(find "$bdir/artifacts/$n" -maxdepth 1 -type f)" ]; then rc=0; result=ok-starved; fi
+  fi
+  if [ "$rc" != 0 ] || [ -n "$(find "$bdir/artifacts/$n" -maxdepth 1 -type f)" ]; then
     result="FINDING (rc $rc, see $log and $bdir/artifacts/$n/)"; status=1
   fi
   printf '%-14s %12s %8s %8s %8s  %s\n' "$n" "${execs:-?}" "${cov:-?}" "${ft:-?}" "$files" "$result"

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 
+#include "loaders/scene/scene_parser.h"
 #include "loaders/scene/scene_sections.h"
 
 namespace md3r::scene_detail {
@@ -59,7 +60,12 @@ void parse_render(TableReader& r, SceneRender& out) {
         } else {
             auto w = node_int((*a)[0], "render.resolution width", between(1, 16384), ctx);
             auto h = node_int((*a)[1], "render.resolution height", between(1, 16384), ctx);
-            if (w && h) {
+            if (w && h && static_cast<uint64_t>(*w) * static_cast<uint64_t>(*h) > kMaxRenderPixels) {
+                ctx.error(ctx.loc(*n), "render.resolution " + std::to_string(*w) + "x" + std::to_string(*h) + " has " +
+                                           std::to_string(static_cast<uint64_t>(*w) * static_cast<uint64_t>(*h)) +
+                                           " pixels, more than the limit of " + std::to_string(kMaxRenderPixels) +
+                                           " (7680x4320)");
+            } else if (w && h) {
                 out.width = static_cast<int>(*w);
                 out.height = static_cast<int>(*h);
             }

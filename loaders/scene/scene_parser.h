@@ -25,6 +25,10 @@ Expected<SceneDesc> parse_scene(std::string_view text, std::string_view file_nam
                                 const std::filesystem::path& scene_dir,
                                 std::vector<Error>* all_errors = nullptr);
 
+// The most pixels a frame may have (8K UHD, 7680 x 4320): film + frame image take about 180 bytes a
+// pixel, so a frame stays under 6 GiB whatever the scene file says.
+inline constexpr uint64_t kMaxRenderPixels = 7680ull * 4320ull;
+
 // The largest scene file read or parsed (16 MiB).
 inline constexpr uint64_t kMaxSceneFileBytes = 16u << 20;
 

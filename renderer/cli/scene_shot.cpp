@@ -57,14 +57,14 @@ Material material_from_gltf(const GltfScene& g, int index, ShotState& state, con
         const GltfImage& gi = g.images[gm.base_color_image];
         std::string name = gi.name + (gi.mime_type == "image/jpeg" ? ".jpg" : ".png");
         auto img = decode_image(gi.encoded, name);
-        if (img) {
+        if (img && state.reserve_texture_pixels(*img)) {
             m.base = Texture::create(*img);
             if (gm.alpha_mode == GltfMaterial::AlphaMode::Mask) {
                 *mask = state.own_mask(std::make_unique<AlphaMask>(make_alpha_mask(*img, AlphaMask::Func::GE128)));
                 m.kind = Material::Cutout;
                 m.alpha_cutoff = gm.alpha_cutoff;
             }
-        } else {
+        } else if (!img) {
             state.diagnostics().warn({}, img.error().str());
         }
     }

@@ -21,12 +21,25 @@ const ImageRGBA* ShotState::image(const std::string& vpath) {
         diags_.warn({}, bytes.error().str() + " (using the engine's default texture)");
     } else if (auto img = decode_image(*bytes, vpath); !img) {
         diags_.warn({}, img.error().str() + " (using the engine's default texture)");
-    } else {
+    } else if (reserve_texture_pixels(*img)) {
         decoded = std::make_unique<ImageRGBA>(std::move(*img));
     }
     const ImageRGBA* p = decoded.get();
     images_[vpath] = std::move(decoded);
     return p;
+}
+
+bool ShotState::reserve_texture_pixels(const ImageRGBA& img) {
+    const uint64_t n = static_cast<uint64_t>(img.width) * static_cast<uint64_t>(img.height);
+    if (n > texture_budget_ - texture_pixels_) {
+        diags_.warn({img.name}, std::to_string(img.width) + "x" + std::to_string(img.height) +
+                                    " would take the shot's textures to " + std::to_string(texture_pixels_ + n) +
+                                    " pixels, more than the budget of " + std::to_string(texture_budget_) +
+                                    " (using the engine's default texture)");
+        return false;
+    }
+    texture_pixels_ += n;
+    return true;
 }
 
 std::shared_ptr<const Texture> ShotState::texture(const std::string& vpath) {

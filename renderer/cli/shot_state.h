@@ -20,6 +20,10 @@
 
 namespace md3r::cli {
 
+// The most texture pixels one shot decodes (skins, shader stages, props): 128 Mi pixels, i.e. about
+// 2 GiB of linear float RGBA (+ a third for MIP levels). Images past it get the default texture.
+inline constexpr uint64_t kMaxShotTexturePixels = 128ull << 20;
+
 struct ShotCharacter {
     std::string name;
     PlayerModel model;
@@ -57,8 +61,14 @@ public:
     // World-space bounds of every character at time step 0 (after update).
     bool character_bounds(vec3& lo, vec3& hi) const;
 
-    // A virtual image path decoded once (linear, straight alpha); nullptr (with a warning) on failure.
+    // A virtual image path decoded once (linear, straight alpha); nullptr (with a warning) on failure
+    // or when it would take the shot's textures past the pixel budget.
     const ImageRGBA* image(const std::string& vpath);
+    // Counts a decoded image against the shot's texture budget; false (with a warning naming it) when
+    // it does not fit. image() calls it; so do props' embedded textures.
+    bool reserve_texture_pixels(const ImageRGBA& img);
+    void set_texture_pixel_budget(uint64_t pixels) { texture_budget_ = pixels; }
+    uint64_t texture_pixels() const { return texture_pixels_; }
     // Texture of a virtual image path (linear, MIP); the engine's default texture when it fails.
     std::shared_ptr<const Texture> texture(const std::string& vpath);
     const AlphaMask* alpha_mask(const std::string& vpath, AlphaMask::Func func);
@@ -78,6 +88,7 @@ private:
     std::map<std::string, std::unique_ptr<AlphaMask>> masks_;
     std::vector<std::unique_ptr<AlphaMask>> owned_masks_;
     std::shared_ptr<const Texture> default_texture_;
+    uint64_t texture_budget_ = kMaxShotTexturePixels, texture_pixels_ = 0;
     std::unique_ptr<Accel> accel_;
     RenderScene scene_;
 };

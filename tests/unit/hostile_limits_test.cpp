@@ -126,6 +126,22 @@ TEST(HostileLimits, SceneRangesRefuseValuesJustOutsideAndAcceptTheBounds) {
     EXPECT_EQ(scene_error("[frames]\nstart = 0\nend = 99999999\n"), "OK");
 }
 
+TEST(HostileLimits, FramePixelCountIsBoundedToEightKUhd) {
+    EXPECT_EQ(scene_error("[render]\nresolution = [16384, 16384]\n"),
+              "shot.toml:5:14: render.resolution 16384x16384 has 268435456 pixels, more than the limit of 33177600 "
+              "(7680x4320)");
+    EXPECT_EQ(scene_error("[render]\nresolution = [7680, 4320]\n"), "OK");
+    EXPECT_EQ(scene_error("[render]\nresolution = [16384, 2025]\n").find("more than the limit"), std::string::npos);
+    // The --res override is validated the same way.
+    std::vector<Error> all;
+    auto s = parse_scene("[camera]\nposition = [0, 1, 3]\nlook_at = [0, 1, 0]\n", "shot.toml", "/scenes/shot", &all);
+    ASSERT_TRUE(s.ok());
+    auto r = set_resolution(*s, 16384, 16384);
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().str().find("has 268435456 pixels, more than the limit of 33177600"), std::string::npos)
+        << r.error().str();
+}
+
 TEST(HostileLimits, CameraTimeSamplesAreBoundedToThirtyTwo) {
     std::vector<Error> all;
     auto bad = parse_scene("[camera]\nposition = [0, 1, 3]\nlook_at = [0, 1, 0]\ntime_samples = 33\n", "shot.toml",
