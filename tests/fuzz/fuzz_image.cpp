@@ -26,7 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const char* name = kNames[data[0] % 3];
     ImageLoadOptions opt;
     opt.max_dimension = 2048;
-    opt.max_pixels = 1u << 20;
+    opt.max_pixels = 1u << 16;  // 256 x 256: every decoder path, without 32 MB of buffers per input
     opt.srgb_to_linear = (data[0] & 0x80) == 0;
     auto r = decode_image(std::span(reinterpret_cast<const std::byte*>(data + 1), size - 1), name, opt);
     if (!r.ok()) {
