@@ -26,7 +26,11 @@ for n in "${names[@]}"; do
   case " ${all[*]} " in *" $n "*) ;; *) echo "fuzz.sh: unknown fuzzer '$n' (known: ${all[*]})" >&2; exit 2;; esac
 done
 
-# 1. configure + build (clang, sanitizers on the modules, fuzzer-no-link added by tests/fuzz).
+# 1. configure + build (clang, sanitizers on the modules, fuzzer-no-link added by tests/fuzz), under
+#    a lock so fuzz.sh runs sharing a build dir never build at the same time.
+mkdir -p "$bdir"
+exec 9>"$bdir/.build.lock"
+flock 9
 if [ ! -f "$bdir/CMakeCache.txt" ]; then
   CC=clang CXX=clang++ cmake -S "$root" -B "$bdir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DMD3R_SANITIZE=ON -DMD3R_FUZZ=ON -DMD3R_BUILD_BENCH=OFF >"$bdir.configure.log" 2>&1 \
@@ -36,8 +40,10 @@ else
   cmake "$bdir" >/dev/null  # re-glob (new targets, e.g. after a pull)
 fi
 targets=(make_fuzz_seeds); for n in "${names[@]}"; do targets+=("fuzz_$n"); done
-cmake --build "$bdir" --target "${targets[@]}" -j "${MD3R_JOBS:-2}" >"$bdir/fuzz-build.log" 2>&1 \
-  || { tail -40 "$bdir/fuzz-build.log" >&2; exit 2; }
+cmake --build "$bdir" --target "${targets[@]}" -j "${MD3R_JOBS:-2}" >"$bdir/fuzz-build-$$.log" 2>&1 \
+  || { tail -40 "$bdir/fuzz-build-$$.log" >&2; exit 2; }
+rm -f "$bdir/fuzz-build-$$.log"
+flock -u 9
 
 # 2. seeds: a few real files per format from the installed pk3s (skipped when the data is missing),
 #    the unit-test fixtures (make_fuzz_seeds: builder MD3s, zip-builder pk3s, hand-made TGAs), plus
@@ -94,6 +100,9 @@ max_len() { case "$1" in md3|image|pk3) echo 65536;; *) echo 20000;; esac; }
 run_one() {
   local n="$1" log="$bdir/fuzz-$1.log" extra=() rc=0
   [ -n "${MD3R_FUZZ_RUNS:-}" ] && extra+=("-runs=$MD3R_FUZZ_RUNS")
+  # OIIO keeps caches between images, so per-input leak checks would run a full LSan scan on most
+  # image inputs (10x slower); leaks of the image loader are caught by the unit tests under ASan.
+  [ "$n" = image ] && extra+=("-detect_leaks=0")
   [ -d "$root/tests/fuzz/seeds/$n" ] && extra+=("$root/tests/fuzz/seeds/$n")
   ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=1}" \
   UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}" \

@@ -91,7 +91,20 @@ Expected<ImageRGBA> decode_with(OIIO::ImageInput& in, const std::string& name, c
 
     const int nch = std::min(spec.nchannels, 4);
     std::vector<float> src(static_cast<size_t>(npix) * nch);
-    if (!in.read_image(0, 0, 0, nch, OIIO::TypeDesc::FLOAT, src.data())) {
+    // 8-bit scanline files (every skin) are read in their own format and widened here: read_image
+    // would go through a scratch buffer of up to 64 MB that OIIO allocates per call.
+    const bool native8 = spec.format == OIIO::TypeDesc::UINT8 && spec.channelformats.empty() &&
+                         nch == spec.nchannels && spec.tile_width == 0;
+    bool read_ok = false;
+    if (native8) {
+        std::vector<unsigned char> raw(src.size());
+        read_ok = in.read_native_scanlines(0, 0, spec.y, spec.y + h, spec.z, raw.data());
+        if (read_ok)
+            for (size_t i = 0; i < raw.size(); ++i) src[i] = static_cast<float>(raw[i]) / 255.0f;
+    } else {
+        read_ok = in.read_image(0, 0, 0, nch, OIIO::TypeDesc::FLOAT, src.data());
+    }
+    if (!read_ok) {
         std::string err = in.geterror();
         return fail(loc, "cannot decode " + ext + " pixels (" + dims + "): " + one_line(std::move(err)));
     }
