@@ -63,6 +63,16 @@ std::vector<std::byte> tga_header(uint16_t w, uint16_t h, uint8_t bpp) {
     return t;
 }
 
+// The first JPEG of textures/base_trim in the installed data (empty when it cannot be read).
+std::vector<std::byte> real_jpeg() {
+    Vfs vfs;
+    if (!vfs.mount_base(md3r::test::baseoa_path()).ok()) return {};
+    auto jpgs = vfs.list("textures/base_trim", ".jpg");
+    if (jpgs.empty()) return {};
+    auto bytes = vfs.read(jpgs.front());
+    return bytes.ok() ? *bytes : std::vector<std::byte>{};
+}
+
 TEST(HostileImage, Png65536By65536HeaderIsRefusedByTheDimensionLimit) {
     auto r = decode_image(png_header_only(65536, 65536), "huge.png");
     ASSERT_FALSE(r.ok());
@@ -90,21 +100,17 @@ TEST(HostileImage, TgaPixelCountOverTheLimitIsRefusedWithTheCount) {
 
 TEST(HostileImage, TruncatedRealJpegIsACorruptDataError) {
     MD3R_REQUIRE_BASEOA();
-    Vfs vfs;
-    ASSERT_TRUE(vfs.mount_base(md3r::test::baseoa_path()).ok());
-    auto jpgs = vfs.list("textures/base_trim", ".jpg");
-    ASSERT_FALSE(jpgs.empty());
-    auto bytes = vfs.read(jpgs.front());
-    ASSERT_TRUE(bytes.ok()) << bytes.error().str();
-    auto full = decode_image(*bytes, "whole.jpg");
+    const std::vector<std::byte> bytes = real_jpeg();
+    ASSERT_FALSE(bytes.empty());
+    auto full = decode_image(bytes, "whole.jpg");
     ASSERT_TRUE(full.ok()) << full.error().str();
     const std::string dims = std::to_string(full->width) + "x" + std::to_string(full->height);
-    std::vector<std::byte> cut(bytes->begin(), bytes->begin() + static_cast<long>(bytes->size() / 2));
+    std::vector<std::byte> cut(bytes.begin(), bytes.begin() + static_cast<long>(bytes.size() / 2));
     auto r = decode_image(cut, "cut.jpg");
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.error().str().rfind("cut.jpg: corrupt jpg data (" + dims + "): ", 0), 0u) << r.error().str();
     // Only the SOI marker left: nothing to decode at all.
-    std::vector<std::byte> soi(bytes->begin(), bytes->begin() + 2);
+    std::vector<std::byte> soi(bytes.begin(), bytes.begin() + 2);
     auto r2 = decode_image(soi, "soi.jpg");
     ASSERT_FALSE(r2.ok());
     EXPECT_EQ(r2.error().str().rfind("soi.jpg: cannot decode jpg image: ", 0), 0u) << r2.error().str();
@@ -153,13 +159,8 @@ TEST(HostileImage, PngDeclaringMoreRowsThanZlibCanInflateIsRefused) {
 
 TEST(HostileImage, RealJpegWithItsFrameHeaderEnlargedIsRefusedByTheHuffmanBound) {
     MD3R_REQUIRE_BASEOA();
-    Vfs vfs;
-    ASSERT_TRUE(vfs.mount_base(md3r::test::baseoa_path()).ok());
-    auto jpgs = vfs.list("textures/base_trim", ".jpg");
-    ASSERT_FALSE(jpgs.empty());
-    auto bytes = vfs.read(jpgs.front());
-    ASSERT_TRUE(bytes.ok()) << bytes.error().str();
-    std::vector<std::byte> b = *bytes;
+    std::vector<std::byte> b = real_jpeg();
+    ASSERT_FALSE(b.empty());
     // The frame header (SOF0..SOF2): FF Cn, length(2), precision(1), height(2), width(2).
     size_t sof = 0;
     for (size_t i = 2; i + 9 < b.size() && !sof; ++i)
