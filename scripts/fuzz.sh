@@ -6,6 +6,7 @@
 # Names: md3 animation_cfg skin shader scene pk3 image.
 # Env: MD3R_FUZZ_BUILD (build dir, default <repo>/build-fuzz), MD3R_BASEOA (OpenArena baseoa folder),
 #      MD3R_FUZZ_JOBS (parallel fuzzers, default 1, at most 2), MD3R_JOBS (build jobs, default 2),
+#      MD3R_FUZZ_TEXT_MAX_LEN (longest input for the text formats, default 20000; shorter runs faster),
 #      MD3R_FUZZ_RUNS (stop each fuzzer after this many executions, or at the time limit, whichever
 #      comes first; default: time only),
 #      MD3R_FUZZ_TIMEOUT (seconds per input before libFuzzer reports a hang, default 10; raise it for
@@ -96,7 +97,7 @@ for n in "${names[@]}"; do
 done
 
 # 3. run. Each run appends new inputs to build-fuzz/corpus/<name>/ (the committed seeds are read-only).
-max_len() { case "$1" in md3|image|pk3) echo 65536;; *) echo 20000;; esac; }
+max_len() { case "$1" in md3|image|pk3) echo 65536;; *) echo "${MD3R_FUZZ_TEXT_MAX_LEN:-20000}";; esac; }
 run_one() {
   local n="$1" log="$bdir/fuzz-$1.log" extra=() rc=0
   [ -n "${MD3R_FUZZ_RUNS:-}" ] && extra+=("-runs=$MD3R_FUZZ_RUNS")
