@@ -182,6 +182,14 @@ Expected<ImageRGBA> decode_impl(std::span<const std::byte> bytes, const std::str
         (void)in->geterror();
         return fail(SourceLoc{name}, std::string("the OpenImageIO ") + fmt + " reader cannot read from memory");
     }
+    // Colour-mapped TGAs (types 1 and 9): the engine refuses them, and OIIO 2.4's decoder reads
+    // outside its palette on a hostile map (found by fuzz_image): refuse before OIIO sees them.
+    if (ext == "tga") {
+        const TgaHeader t = parse_tga_header(bytes);
+        if (t.valid && (t.image_type == 1 || t.image_type == 9))
+            return fail(SourceLoc{name}, "colour-mapped TGA (type " + std::to_string(t.image_type) +
+                                             ") is not supported (the engine reads types 2, 3, 10 and 11)");
+    }
     auto r = decode_with(*in, name, ext, bytes, opt);
     (void)in->geterror();
     (void)OIIO::geterror();

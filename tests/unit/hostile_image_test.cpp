@@ -179,4 +179,22 @@ TEST(HostileImage, RealJpegWithItsFrameHeaderEnlargedIsRefusedByTheHuffmanBound)
                                    " (Huffman-coded JPEG needs at least 1 bit per 8x8 block, 512 pixels per byte)");
 }
 
+// fuzz_image crash-65693cb0: an RLE colour-mapped TGA whose map starts at entry 65279 made OIIO's
+// TGA decoder read outside its palette (SEGV). Colour-mapped TGAs are refused before decoding.
+TEST(HostileImage, ColourMappedTgaWithAHostilePaletteIsRefusedBeforeDecoding) {
+    const unsigned char crash[] = {0x00, 0x01, 0x09, 0xff, 0xfe, 0x00, 0x00, 0x20, 0x00, 0x00, 0x00, 0x04,
+                                   0x00, 0x02, 0x00, 0x18, 0x8b, 0xb7, 0x88, 0x3c, 0xb3, 0xb3};
+    std::vector<std::byte> t;
+    for (unsigned char c : crash) t.push_back(std::byte(c));
+    auto r = decode_image(t, "palette.tga");
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().str(),
+              "palette.tga: colour-mapped TGA (type 9) is not supported (the engine reads types 2, 3, 10 and 11)");
+    t[2] = std::byte(1);  // uncompressed colour-mapped
+    auto r1 = decode_image(t, "palette1.tga");
+    ASSERT_FALSE(r1.ok());
+    EXPECT_EQ(r1.error().str(),
+              "palette1.tga: colour-mapped TGA (type 1) is not supported (the engine reads types 2, 3, 10 and 11)");
+}
+
 }  // namespace
