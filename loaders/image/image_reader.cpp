@@ -50,8 +50,9 @@ std::string one_line(std::string s) {
     return s.empty() ? std::string("unknown decoder error") : s;
 }
 
+// `tga` is the parsed header when ext is "tga" (invalid otherwise).
 Expected<ImageRGBA> decode_with(OIIO::ImageInput& in, const std::string& name, const std::string& ext,
-                                std::span<const std::byte> bytes, const ImageLoadOptions& opt) {
+                                std::span<const std::byte> bytes, const TgaHeader& tga, const ImageLoadOptions& opt) {
     const SourceLoc loc{name};
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);  // straight alpha; we premultiply in linear later
@@ -145,7 +146,6 @@ Expected<ImageRGBA> decode_with(OIIO::ImageInput& in, const std::string& name, c
     img.height = h;
     img.name = name;
     img.pixels.resize(static_cast<size_t>(npix) * 4);
-    const TgaHeader tga = ext == "tga" ? parse_tga_header(bytes) : TgaHeader{};
     const bool flip = tga.valid && tga.top_down;  // engine: every TGA is bottom-up
     for (int y = 0; y < h; ++y) {
         const int sy = flip ? h - 1 - y : y;
@@ -184,13 +184,11 @@ Expected<ImageRGBA> decode_impl(std::span<const std::byte> bytes, const std::str
     }
     // Colour-mapped TGAs (types 1 and 9): the engine refuses them, and OIIO 2.4's decoder reads
     // outside its palette on a hostile map (found by fuzz_image): refuse before OIIO sees them.
-    if (ext == "tga") {
-        const TgaHeader t = parse_tga_header(bytes);
-        if (t.valid && (t.image_type == 1 || t.image_type == 9))
-            return fail(SourceLoc{name}, "colour-mapped TGA (type " + std::to_string(t.image_type) +
-                                             ") is not supported (the engine reads types 2, 3, 10 and 11)");
-    }
-    auto r = decode_with(*in, name, ext, bytes, opt);
+    const TgaHeader tga = ext == "tga" ? parse_tga_header(bytes) : TgaHeader{};
+    if (tga.valid && (tga.image_type == 1 || tga.image_type == 9))
+        return fail(SourceLoc{name}, "colour-mapped TGA (type " + std::to_string(tga.image_type) +
+                                         ") is not supported (the engine reads types 2, 3, 10 and 11)");
+    auto r = decode_with(*in, name, ext, bytes, tga, opt);
     (void)in->geterror();
     (void)OIIO::geterror();
     return r;
