@@ -17,8 +17,10 @@ struct Cursor {
 };
 
 Unexpected spec_error(std::string_view spec, size_t col, const std::string& msg) {
+    // A long spec is shown by its start: the column locates the error.
+    const std::string shown = spec.size() > 80 ? std::string(spec.substr(0, 77)) + "..." : std::string(spec);
     return fail(SourceLoc::at_line("--frames", 1, static_cast<int>(col) + 1),
-                msg + " in frame spec '" + std::string(spec) + "'");
+                msg + " in frame spec '" + shown + "'");
 }
 
 bool is_sep(char c) { return c == ',' || std::isspace(static_cast<unsigned char>(c)); }
@@ -49,6 +51,8 @@ Expected<std::vector<int>> parse_frame_spec(std::string_view spec) {
     std::set<int> frames;
     Cursor c{spec};
     bool any = false;
+    // Frames expanded so far, repeats included: "1-999999,1-999999,..." must not loop for hours.
+    int64_t expanded = 0;
     while (true) {
         while (!c.done() && std::isspace(static_cast<unsigned char>(c.peek()))) ++c.i;
         if (c.done()) break;
@@ -85,8 +89,9 @@ Expected<std::vector<int>> parse_frame_spec(std::string_view spec) {
         if (a < b && step < 0) return spec_error(spec, item_col, "negative step in an ascending range");
         if (a > b && step > 0) step = -step;  // "10-1x2": descending (Deadline/Nuke)
         const int64_t count = (b - a) / step + 1;
-        if (count < 0 || frames.size() + static_cast<size_t>(count) > kMaxFramesPerSpec)
+        if (count < 0 || count > static_cast<int64_t>(kMaxFramesPerSpec) - expanded)
             return spec_error(spec, item_col, "more than " + std::to_string(kMaxFramesPerSpec) + " frames");
+        expanded += count;
         for (int64_t k = 0; k < count; ++k) frames.insert(static_cast<int>(a + k * step));
         any = true;
         // One separator: ',' with optional spaces, or whitespace alone.
@@ -112,7 +117,7 @@ Expected<std::vector<int>> frames_from_start_end(int start, int end, int step, i
     const SourceLoc loc{"--frame-start/--frame-end"};
     if (step < 1) return fail(loc, "--frame-step must be >= 1 (got " + std::to_string(step) + ")");
     if (end < start) return fail(loc, "--frame-end " + std::to_string(end) + " is before --frame-start " + std::to_string(start));
-    if (static_cast<int64_t>(end) - start > static_cast<int64_t>(kMaxFramesPerSpec) * step)
+    if ((static_cast<int64_t>(end) - start) / step + 1 > static_cast<int64_t>(kMaxFramesPerSpec))
         return fail(loc, "more than " + std::to_string(kMaxFramesPerSpec) + " frames");
     std::vector<int> all;
     for (int64_t f = start; f <= end; f += step) all.push_back(static_cast<int>(f));

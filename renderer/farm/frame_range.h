@@ -17,7 +17,8 @@
 
 namespace md3r {
 
-// Upper bound on how many frames one spec may expand to (bad input must not allocate without bound).
+// Upper bound on how many frames one spec may expand to, repeats included (bad input must not
+// allocate or loop without bound).
 inline constexpr size_t kMaxFramesPerSpec = 1000000;
 
 Expected<std::vector<int>> parse_frame_spec(std::string_view spec);

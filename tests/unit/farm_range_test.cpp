@@ -86,5 +86,32 @@ TEST(FarmFrameRange, FormatRoundTripsThroughTheParser) {
     }
 }
 
+TEST(FarmFrameRange, ExpansionIsBoundedToAMillionFramesRepeatsIncluded) {
+    // The bound itself is accepted.
+    auto ok = parse_frame_spec("1-1000000");
+    ASSERT_TRUE(ok.ok()) << ok.error().str();
+    EXPECT_EQ(ok->size(), kMaxFramesPerSpec);
+    auto over = parse_frame_spec("0-1000000");
+    ASSERT_FALSE(over.ok());
+    EXPECT_EQ(over.error().str(), "--frames:1:1: more than 1000000 frames in frame spec '0-1000000'");
+    // Repeated ranges expand to one set of frames but cost their full length each: 40 copies of a
+    // 50,000-frame range is 2,000,000 frames of work and is refused at the item that crosses 1,000,000.
+    std::string rep;
+    for (int i = 0; i < 40; ++i) rep += i ? ",1-50000" : "1-50000";
+    auto r = parse_frame_spec(rep);
+    ASSERT_FALSE(r.ok());
+    const std::string msg = r.error().str();
+    EXPECT_EQ(msg.rfind("--frames:1:161: more than 1000000 frames in frame spec '1-50000,1-50000,", 0), 0u) << msg;
+    // The long spec is shown by its first 77 characters, not in full.
+    EXPECT_NE(msg.find("...'"), std::string::npos) << msg;
+    EXPECT_LT(msg.size(), 160u) << msg;
+    // --frame-start/--frame-end/--frame-step: the same bound, before the list is built.
+    auto se = frames_from_start_end(0, 2000000, 1, 0, 10);
+    ASSERT_FALSE(se.ok());
+    EXPECT_EQ(se.error().str(), "--frame-start/--frame-end: more than 1000000 frames");
+    EXPECT_FALSE(frames_from_start_end(0, 2000000, 2, 0, 10).ok());  // 1,000,001 frames at step 2
+    EXPECT_TRUE(frames_from_start_end(0, 1999998, 2, 0, 10).ok());   // 1,000,000
+}
+
 }  // namespace
 }  // namespace md3r

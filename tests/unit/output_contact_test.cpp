@@ -1,6 +1,9 @@
 // tests/unit/output_contact_test.cpp — contact sheet layout, thumbnails, labels and missing frames.
 #include <OpenImageIO/Imath.h>
 
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfOutputFile.h>
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
@@ -64,6 +67,45 @@ TEST(OutputContactSheet, FailsWhenNothingIsReadable) {
     EXPECT_FALSE(write_contact_sheet({{1, dir / "a.png"}}, dir / "s.png", 32, 4).ok());
     EXPECT_FALSE(write_contact_sheet({}, dir / "s.png", 32, 4).ok());
     EXPECT_FALSE(std::filesystem::exists(dir / "s.png"));
+}
+
+TEST(OutputContactSheet, FramesOverTheReadLimitsAreMissingTilesNotAllocations) {
+    const auto dir = test::scratch_dir("output_contact_limits");
+    ASSERT_TRUE(write_preview(solid(40, 20, vec3(1, 0, 0)), dir / "ok.png").ok());
+    ASSERT_TRUE(write_preview(solid(16385, 1, vec3(1, 1, 1)), dir / "wide.png").ok());  // > 16384 a side
+    ASSERT_TRUE(write_exr(solid(65537, 1, vec3(1, 1, 1)), dir / "wide.exr").ok());      // > 65536 a side
+    auto wide = read_exr(dir / "wide.exr");
+    ASSERT_FALSE(wide.ok());
+    EXPECT_NE(wide.error().str().find("EXR data window 65537x1 not supported"), std::string::npos)
+        << wide.error().str();
+    // A header-only EXR whose data window holds 2^30 + 65536 samples (the file is a few KB): refused
+    // from the header, before the 4 GiB of channel buffers would be allocated.
+    {
+        Imf::Header h(65536, 16385);
+        h.channels().insert("Y", Imf::Channel(Imf::HALF));
+        Imf::OutputFile out((dir / "huge.exr").c_str(), h);  // no pixels written: an incomplete file
+    }
+    EXPECT_LT(std::filesystem::file_size(dir / "huge.exr"), 1u << 20);
+    auto huge = read_exr(dir / "huge.exr");
+    ASSERT_FALSE(huge.ok());
+    EXPECT_NE(huge.error().str().find("EXR too large to read"), std::string::npos) << huge.error().str();
+
+    auto r = write_contact_sheet({{1, dir / "ok.png"}, {2, dir / "wide.png"}, {3, dir / "wide.exr"}},
+                                 dir / "sheet.png", 20, 3);
+    ASSERT_TRUE(r.ok()) << r.error().str();
+    auto in = OIIO::ImageInput::open((dir / "sheet.png").string());
+    ASSERT_TRUE(in);
+    const int W = in->spec().width, H = in->spec().height;
+    std::vector<uint8_t> px(static_cast<size_t>(W) * H * 3);
+    ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, px.data()));
+    in->close();
+    auto at = [&](int x, int y) {
+        const uint8_t* p = px.data() + 3 * (static_cast<size_t>(y) * W + x);
+        return std::array<int, 3>{p[0], p[1], p[2]};
+    };
+    EXPECT_EQ(at(23, 4), (std::array<int, 3>{255, 0, 0}));  // tile 0: the readable frame
+    EXPECT_EQ(at(47, 4), (std::array<int, 3>{96, 0, 0}));   // tile 1: PNG over 16384 a side, missing
+    EXPECT_EQ(at(71, 4), (std::array<int, 3>{96, 0, 0}));   // tile 2: EXR over 65536 a side, missing
 }
 
 }  // namespace
