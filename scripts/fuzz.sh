@@ -3,7 +3,7 @@
 # from the installed OpenArena data into build-fuzz/corpus/<name>/ (never committed), run each fuzzer
 # for a fixed time and print executions and coverage per fuzzer.
 # Usage: scripts/fuzz.sh [seconds-per-fuzzer (default 60)] [fuzzer names... (default: all)]
-# Names: md3 animation_cfg skin shader scene pk3 image.
+# Names: md3 animation_cfg skin shader scene pk3 image gltf frame_spec.
 # Env: MD3R_FUZZ_BUILD (build dir, default <repo>/build-fuzz), MD3R_BASEOA (OpenArena baseoa folder),
 #      MD3R_FUZZ_JOBS (parallel fuzzers, default 1, at most 2), MD3R_JOBS (build jobs, default 2),
 #      MD3R_FUZZ_TEXT_MAX_LEN (longest input for the text formats, default 20000; shorter runs faster),
@@ -18,7 +18,7 @@ set -euo pipefail
 { # the whole script is parsed before it runs, so editing it during a long run is safe
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 secs="${1:-60}"; shift || true
-all=(md3 animation_cfg skin shader scene pk3 image)
+all=(md3 animation_cfg skin shader scene pk3 image gltf frame_spec)
 if [ $# -gt 0 ]; then names=("$@"); else names=("${all[@]}"); fi
 bdir="${MD3R_FUZZ_BUILD:-$root/build-fuzz}"
 baseoa="${MD3R_BASEOA:-/usr/share/games/openarena/baseoa}"
@@ -97,7 +97,7 @@ for n in "${names[@]}"; do
 done
 
 # 3. run. Each run appends new inputs to build-fuzz/corpus/<name>/ (the committed seeds are read-only).
-max_len() { case "$1" in md3|image|pk3) echo 65536;; *) echo "${MD3R_FUZZ_TEXT_MAX_LEN:-20000}";; esac; }
+max_len() { case "$1" in md3|image|pk3|gltf) echo 65536;; frame_spec) echo 4096;; *) echo "${MD3R_FUZZ_TEXT_MAX_LEN:-20000}";; esac; }
 run_one() {
   local n="$1" log="$bdir/fuzz-$1.log" extra=() rc=0
   [ -n "${MD3R_FUZZ_RUNS:-}" ] && extra+=("-runs=$MD3R_FUZZ_RUNS")

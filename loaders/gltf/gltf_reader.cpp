@@ -53,7 +53,7 @@ std::string first_line(const std::string& s) {
 uint32_t le32(const unsigned char* p) { return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24; }
 
 // The GLB container: header and chunk framing (tinygltf checks this too; we want located errors).
-Expected<std::string_view> glb_json_chunk(const std::vector<unsigned char>& bytes, const std::string& label) {
+Expected<std::string_view> glb_json_chunk(std::span<const unsigned char> bytes, const std::string& label) {
     if (bytes.size() < 20)
         return fail(SourceLoc::at_offset(label, 0), "truncated GLB: " + std::to_string(bytes.size()) +
                                                         " bytes, a GLB header needs 20");
@@ -318,26 +318,12 @@ struct Converter {
     }
 };
 
-Expected<GltfScene> read_gltf_impl(const fs::path& file, const GltfLimits& limits, Diagnostics& diag) {
-    const std::string label = file.filename().string();
+Expected<GltfScene> parse_gltf_impl(std::span<const unsigned char> bytes, const fs::path& folder,
+                                    const std::string& label, const GltfLimits& limits, Diagnostics& diag) {
     const SourceLoc loc{label};
-    std::error_code ec;
-    if (!fs::is_regular_file(file, ec)) return fail(loc, "not a readable file: " + file.string());
-    const uint64_t size = fs::file_size(file, ec);
-    if (ec) return fail(loc, "cannot read the file size");
-    if (size > limits.max_file_bytes)
-        return fail(loc, "file is " + std::to_string(size) + " bytes, over the limit of " +
+    if (bytes.size() > limits.max_file_bytes)
+        return fail(loc, "file is " + std::to_string(bytes.size()) + " bytes, over the limit of " +
                              std::to_string(limits.max_file_bytes) + " bytes");
-    std::vector<unsigned char> bytes(static_cast<size_t>(size));
-    {
-        std::ifstream in(file, std::ios::binary);
-        if (!in) return fail(loc, "cannot open the file");
-        in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(size));
-        if (uint64_t(in.gcount()) != size) return fail(loc, "short read");
-    }
-    const fs::path folder = fs::weakly_canonical(fs::absolute(file, ec).parent_path(), ec);
-    if (ec) return fail(loc, "cannot resolve the scene folder");
-
     const bool glb = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
     std::string_view json;
     if (glb) {
@@ -353,7 +339,7 @@ Expected<GltfScene> read_gltf_impl(const fs::path& file, const GltfLimits& limit
     }
     if (auto r = prescan_gltf_json(scan, scan_offset, folder, label); !r) return fail(r.error());
 
-    SandboxFs box{folder, limits.max_file_bytes - size, {}, {}};
+    SandboxFs box{folder, limits.max_file_bytes - bytes.size(), {}, {}};
     tinygltf::FsCallbacks callbacks{};
     callbacks.FileExists = &sandbox_file_exists;
     callbacks.ExpandFilePath = &sandbox_expand_path;
@@ -382,16 +368,49 @@ Expected<GltfScene> read_gltf_impl(const fs::path& file, const GltfLimits& limit
     return std::move(c.out);
 }
 
+Expected<GltfScene> read_gltf_impl(const fs::path& file, const GltfLimits& limits, Diagnostics& diag) {
+    const std::string label = file.filename().string();
+    const SourceLoc loc{label};
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec)) return fail(loc, "not a readable file: " + file.string());
+    const uint64_t size = fs::file_size(file, ec);
+    if (ec) return fail(loc, "cannot read the file size");
+    if (size > limits.max_file_bytes)
+        return fail(loc, "file is " + std::to_string(size) + " bytes, over the limit of " +
+                             std::to_string(limits.max_file_bytes) + " bytes");
+    std::vector<unsigned char> bytes(static_cast<size_t>(size));
+    {
+        std::ifstream in(file, std::ios::binary);
+        if (!in) return fail(loc, "cannot open the file");
+        in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(size));
+        if (uint64_t(in.gcount()) != size) return fail(loc, "short read");
+    }
+    const fs::path folder = fs::weakly_canonical(fs::absolute(file, ec).parent_path(), ec);
+    if (ec) return fail(loc, "cannot resolve the scene folder");
+    return parse_gltf_impl(bytes, folder, label, limits, diag);
+}
+
+// tinygltf / allocation failures must not cross the module boundary.
+template <class F>
+Expected<GltfScene> no_throw(const std::string& label, F&& f) {
+    try {
+        return f();
+    } catch (const std::exception& e) {
+        return fail(SourceLoc{label}, std::string("glTF load failed: ") + e.what());
+    } catch (...) {
+        return fail(SourceLoc{label}, "glTF load failed: unknown exception");
+    }
+}
+
 }  // namespace
 
 Expected<GltfScene> read_gltf(const fs::path& file, const GltfLimits& limits, Diagnostics& diag) {
-    try {
-        return read_gltf_impl(file, limits, diag);
-    } catch (const std::exception& e) {  // tinygltf / allocation failures must not cross the module boundary
-        return fail(SourceLoc{file.filename().string()}, std::string("glTF load failed: ") + e.what());
-    } catch (...) {
-        return fail(SourceLoc{file.filename().string()}, "glTF load failed: unknown exception");
-    }
+    return no_throw(file.filename().string(), [&] { return read_gltf_impl(file, limits, diag); });
+}
+
+Expected<GltfScene> parse_gltf(std::span<const unsigned char> bytes, const fs::path& folder, const std::string& label,
+                               const GltfLimits& limits, Diagnostics& diag) {
+    return no_throw(label, [&] { return parse_gltf_impl(bytes, folder, label, limits, diag); });
 }
 
 }  // namespace md3r

@@ -13,6 +13,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <span>
+#include <string>
 
 #include "loaders/base/error.h"
 #include "loaders/base/expected.h"
@@ -28,5 +30,10 @@ struct GltfLimits {
 
 // Errors are located by the file's name ("prop.gltf: buffer uri '../x.bin' escapes the scene folder").
 Expected<GltfScene> read_gltf(const std::filesystem::path& file, const GltfLimits& limits, Diagnostics& diag);
+
+// The same from memory: `bytes` is a .gltf or .glb file, `folder` the canonical folder its relative
+// URIs resolve in (and may not leave), `label` names it in messages.
+Expected<GltfScene> parse_gltf(std::span<const unsigned char> bytes, const std::filesystem::path& folder,
+                               const std::string& label, const GltfLimits& limits, Diagnostics& diag);
 
 }  // namespace md3r

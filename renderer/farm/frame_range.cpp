@@ -47,7 +47,7 @@ bool parse_int(Cursor& c, int64_t& out) {
 
 }  // namespace
 
-Expected<std::vector<int>> parse_frame_spec(std::string_view spec) {
+Expected<std::vector<int>> parse_frame_spec(std::string_view spec, size_t max_frames) {
     std::set<int> frames;
     Cursor c{spec};
     bool any = false;
@@ -89,8 +89,8 @@ Expected<std::vector<int>> parse_frame_spec(std::string_view spec) {
         if (a < b && step < 0) return spec_error(spec, item_col, "negative step in an ascending range");
         if (a > b && step > 0) step = -step;  // "10-1x2": descending (Deadline/Nuke)
         const int64_t count = (b - a) / step + 1;
-        if (count < 0 || count > static_cast<int64_t>(kMaxFramesPerSpec) - expanded)
-            return spec_error(spec, item_col, "more than " + std::to_string(kMaxFramesPerSpec) + " frames");
+        if (count < 0 || count > static_cast<int64_t>(max_frames) - expanded)
+            return spec_error(spec, item_col, "more than " + std::to_string(max_frames) + " frames");
         expanded += count;
         for (int64_t k = 0; k < count; ++k) frames.insert(static_cast<int>(a + k * step));
         any = true;

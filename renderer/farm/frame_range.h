@@ -21,7 +21,8 @@ namespace md3r {
 // allocate or loop without bound).
 inline constexpr size_t kMaxFramesPerSpec = 1000000;
 
-Expected<std::vector<int>> parse_frame_spec(std::string_view spec);
+// `max_frames` bounds the expansion (tests and the fuzzer use smaller bounds).
+Expected<std::vector<int>> parse_frame_spec(std::string_view spec, size_t max_frames = kMaxFramesPerSpec);
 
 // Frames of `frames` inside [lo, hi] (order kept).
 std::vector<int> clamp_frames(const std::vector<int>& frames, int lo, int hi);

@@ -20,6 +20,8 @@ foreach(m ${_mods})
     target_compile_options(${m} PRIVATE -fsanitize=fuzzer-no-link)
   endif()
 endforeach()
+# The one parser outside loaders/: the --frames grammar (renderer/farm/frame_range.cpp).
+target_compile_options(md3r_farm PRIVATE -fsanitize=fuzzer-no-link)
 
 # fuzzer name -> the module it exercises
 set(_lib_md3 md3r_md3)
@@ -29,7 +31,9 @@ set(_lib_shader md3r_q3)
 set(_lib_scene md3r_scene)
 set(_lib_pk3 md3r_vfs)
 set(_lib_image md3r_image)
-set(_fuzzers md3 animation_cfg skin shader scene pk3 image)
+set(_lib_gltf md3r_gltf)
+set(_lib_frame_spec md3r_farm)
+set(_fuzzers md3 animation_cfg skin shader scene pk3 image gltf frame_spec)
 add_custom_target(md3r_fuzzers)
 foreach(f ${_fuzzers})
   add_executable(fuzz_${f} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${f}.cpp)
@@ -40,7 +44,7 @@ foreach(f ${_fuzzers})
   add_dependencies(md3r_fuzzers fuzz_${f})
 endforeach()
 
-# The unit-test fixtures (MD3 builder, zip builder, hand-made TGAs) written as seeds by scripts/fuzz.sh.
+# The unit-test fixtures (MD3 builder, zip builder, hand-made TGAs, the crate GLB) written as seeds by scripts/fuzz.sh.
 add_executable(make_fuzz_seeds ${CMAKE_CURRENT_SOURCE_DIR}/make_fuzz_seeds.cpp)
 target_link_libraries(make_fuzz_seeds PRIVATE md3r_test_support)
 add_dependencies(md3r_fuzzers make_fuzz_seeds)

@@ -1,13 +1,15 @@
 // tests/fuzz/make_fuzz_seeds.cpp — writes the unit-test fixtures as fuzz seeds: MD3s from the
 // in-memory builder (all three surface block orders, tags, several frames, a sphere), pk3s from the zip
 // builder (deflated, stored, folders, an entry with '..'), and TGA images (uncompressed, RLE,
-// top-down) with fuzz_image's format byte. Usage: make_fuzz_seeds <corpus-root> (writes
-// <root>/md3/fixture_*, <root>/pk3/fixture_*, <root>/image/fixture_*). scripts/fuzz.sh runs it.
+// top-down) with fuzz_image's format byte, and the textured crate prop as a GLB. Usage:
+// make_fuzz_seeds <corpus-root> (writes <root>/{md3,pk3,image,gltf}/fixture_*). scripts/fuzz.sh runs it.
 #include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "loaders/gltf/builtin_props.h"
+#include "loaders/gltf/gltf_writer.h"
 #include "tests/support/md3_builder.h"
 #include "tests/support/zip_builder.h"
 
@@ -73,7 +75,7 @@ int main(int argc, char** argv) {
         return 2;
     }
     const fs::path root = argv[1];
-    for (const char* d : {"md3", "pk3", "image"}) fs::create_directories(root / d);
+    for (const char* d : {"md3", "pk3", "image", "gltf"}) fs::create_directories(root / d);
     try {
         write(root / "md3/fixture_tri_first", triangle_md3(SurfaceBlockOrder::TrianglesFirst, 1));
         write(root / "md3/fixture_shaders_first_3frames", triangle_md3(SurfaceBlockOrder::ShadersFirst, 3));
@@ -102,6 +104,11 @@ int main(int argc, char** argv) {
         std::vector<std::byte> grey = tga_header(3, 3, 1, 8, 0);
         for (int v : {0, 128, 255}) grey.push_back(std::byte(v));
         write(root / "image/fixture_tga_grey", grey, 0);
+
+        if (auto r = write_glb(make_crate_prop(1.0f), root / "gltf/fixture_crate.glb"); !r.ok()) {
+            std::fprintf(stderr, "make_fuzz_seeds: %s\n", r.error().str().c_str());
+            return 1;
+        }
     } catch (const std::exception& e) {
         std::fprintf(stderr, "make_fuzz_seeds: %s\n", e.what());
         return 1;
