@@ -1,4 +1,4 @@
-// loaders/gltf/gltf_reader.cpp — read_gltf: file checks, tinygltf load, Model → GltfScene.
+// loaders/gltf/gltf_reader.cpp — read_gltf / parse_gltf: file checks, tinygltf load from memory, Model → GltfScene.
 // One of the two files that include <tiny_gltf.h> (the library is Debian's compiled .so).
 #include "loaders/gltf/gltf_reader.h"
 
