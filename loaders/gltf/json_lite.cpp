@@ -30,6 +30,7 @@ public:
 private:
     std::string_view t_;
     size_t p_ = 0;
+    size_t values_ = 0;
     std::string err_;
     size_t err_at_ = 0;
 
@@ -54,6 +55,7 @@ private:
 
     bool value(Value& v, int depth) {
         if (depth > kMaxDepth) return set_error("nesting deeper than " + std::to_string(kMaxDepth));
+        if (++values_ > kMaxValues) return set_error("more than " + std::to_string(kMaxValues) + " values");
         if (p_ >= t_.size()) return set_error("unexpected end of JSON");
         char c = t_[p_];
         switch (c) {

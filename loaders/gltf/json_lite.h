@@ -2,8 +2,8 @@
 //
 // tinygltf reads external files and image buffer views while it parses, so the few fields that
 // decide what it may touch (buffer/image URIs, buffer view extents) are checked first, from the
-// raw JSON, with this reader. It builds a DOM with a nesting limit; it never throws and never
-// recurses deeper than kMaxDepth. Not a general JSON library: numbers are doubles.
+// raw JSON, with this reader. It builds a DOM with a nesting limit and a value limit; it never
+// throws and never recurses deeper than kMaxDepth. Not a general JSON library: numbers are doubles.
 #pragma once
 
 #include <map>
@@ -32,6 +32,10 @@ struct Value {
 };
 
 inline constexpr int kMaxDepth = 64;
+// Values (scalars, strings, arrays, objects) in one document. A DOM costs about 100-200 bytes per
+// value here and in tinygltf, so this, not the file size, bounds a glTF's parse memory: 60 MiB of
+// "0," would otherwise take 5.8 GB. Real props hold a few thousand (geometry is in binary buffers).
+inline constexpr size_t kMaxValues = 1'000'000;
 
 struct ParseResult {
     bool ok = false;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "loaders/gltf/gltf_reader.h"
+#include "loaders/gltf/json_lite.h"
 #include "tests/support/test_data.h"
 
 namespace {
@@ -24,6 +25,31 @@ TEST(HostileGltf, JsonNestedDeeperThan64LevelsIsRefused) {
     ASSERT_FALSE(r.ok());
     EXPECT_NE(r.error().str().find("nesting deeper than 64"), std::string::npos) << r.error().str();
     EXPECT_EQ(r.error().where.file.find("deep.gltf") == std::string::npos, false) << r.error().str();
+}
+
+TEST(HostileGltf, JsonOfMoreThanAMillionValuesIsRefusedBeforeEitherDomIsBuilt) {
+    // 60 MiB of "0," took 5.8 GB of parse memory before the bound (about 190 bytes a value over
+    // the two DOMs). The document below is small, the count is what matters: the root object,
+    // "asset", its object, "version" (a key, not a value), "2.0", "extras" and its array = 4
+    // values, then n zeros.
+    auto dir = test::scratch_dir("hostile_gltf_values");
+    auto doc = [](size_t zeros) {
+        std::string json = "{\"asset\":{\"version\":\"2.0\"},\"extras\":[";
+        json.reserve(json.size() + 2 * zeros + 2);
+        for (size_t i = 0; i < zeros; ++i) json += i ? ",0" : "0";
+        return json + "]}";
+    };
+    constexpr size_t kOther = 4;
+    std::ofstream(dir / "many.gltf") << doc(json_lite::kMaxValues - kOther + 1);
+    std::ofstream(dir / "at_limit.gltf") << doc(json_lite::kMaxValues - kOther);
+    Diagnostics d;
+    auto over = read_gltf(dir / "many.gltf", {}, d);
+    ASSERT_FALSE(over.ok());
+    EXPECT_NE(over.error().str().find("invalid JSON: more than 1000000 values"), std::string::npos)
+        << over.error().str();
+    EXPECT_EQ(over.error().str().rfind("many.gltf: offset 0x", 0), 0u) << over.error().str();
+    auto at = read_gltf(dir / "at_limit.gltf", {}, d);
+    EXPECT_TRUE(at.ok()) << at.error().str();
 }
 
 }  // namespace
