@@ -1,6 +1,10 @@
 // tests/unit/output_contact_test.cpp — contact sheet layout, thumbnails, labels and missing frames.
 #include <OpenImageIO/Imath.h>
 
+#include <array>
+#include <filesystem>
+#include <vector>
+
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfOutputFile.h>
@@ -26,6 +30,31 @@ FrameImage solid(int w, int h, vec3 c) {
     return fb;
 }
 
+// A written sheet read back as 8-bit RGB.
+struct Sheet {
+    int W = 0, H = 0;
+    std::vector<uint8_t> px;
+    std::array<int, 3> at(int x, int y) const {
+        const uint8_t* p = px.data() + 3 * (static_cast<size_t>(y) * W + x);
+        return {p[0], p[1], p[2]};
+    }
+};
+
+Sheet read_sheet(const std::filesystem::path& path) {
+    Sheet s;
+    auto in = OIIO::ImageInput::open(path.string());
+    if (!in) {
+        ADD_FAILURE() << "cannot open " << path;
+        return s;
+    }
+    s.W = in->spec().width;
+    s.H = in->spec().height;
+    s.px.resize(static_cast<size_t>(s.W) * s.H * 3);
+    EXPECT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, s.px.data()));
+    in->close();
+    return s;
+}
+
 TEST(OutputContactSheet, GridOfThumbnailsWithLabelsAndMissingTiles) {
     const auto dir = test::scratch_dir("output_contact");
     ASSERT_TRUE(write_preview(solid(40, 20, vec3(1, 0, 0)), dir / "f7.png").ok());
@@ -36,18 +65,11 @@ TEST(OutputContactSheet, GridOfThumbnailsWithLabelsAndMissingTiles) {
     auto r = write_contact_sheet(frames, dir / "sheet.png", 20, 2);
     ASSERT_TRUE(r.ok()) << r.error().str();
 
-    auto in = OIIO::ImageInput::open((dir / "sheet.png").string());
-    ASSERT_TRUE(in);
-    const int W = in->spec().width, H = in->spec().height;
-    EXPECT_EQ(W, 2 * (20 + 4) + 4);
-    EXPECT_EQ(H, 2 * (10 + 4) + 4);  // thumbnails keep the 2:1 aspect
-    std::vector<uint8_t> px(static_cast<size_t>(W) * H * 3);
-    ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, px.data()));
-    in->close();
-    auto at = [&](int x, int y) {
-        const uint8_t* p = px.data() + 3 * (static_cast<size_t>(y) * W + x);
-        return std::array<int, 3>{p[0], p[1], p[2]};
-    };
+    const Sheet sheet = read_sheet(dir / "sheet.png");
+    EXPECT_EQ(sheet.W, 2 * (20 + 4) + 4);
+    EXPECT_EQ(sheet.H, 2 * (10 + 4) + 4);  // thumbnails keep the 2:1 aspect
+    ASSERT_FALSE(sheet.px.empty());
+    auto at = [&](int x, int y) { return sheet.at(x, y); };
     EXPECT_EQ(at(23, 4), (std::array<int, 3>{255, 0, 0}));   // tile 0 top-right: red
     EXPECT_EQ(at(47, 4), (std::array<int, 3>{0, 255, 0}));   // tile 1: green
     EXPECT_EQ(at(23, 18), (std::array<int, 3>{0, 0, 255}));  // tile 2 (from EXR): blue
@@ -93,16 +115,9 @@ TEST(OutputContactSheet, FramesOverTheReadLimitsAreMissingTilesNotAllocations) {
     auto r = write_contact_sheet({{1, dir / "ok.png"}, {2, dir / "wide.png"}, {3, dir / "wide.exr"}},
                                  dir / "sheet.png", 20, 3);
     ASSERT_TRUE(r.ok()) << r.error().str();
-    auto in = OIIO::ImageInput::open((dir / "sheet.png").string());
-    ASSERT_TRUE(in);
-    const int W = in->spec().width, H = in->spec().height;
-    std::vector<uint8_t> px(static_cast<size_t>(W) * H * 3);
-    ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, px.data()));
-    in->close();
-    auto at = [&](int x, int y) {
-        const uint8_t* p = px.data() + 3 * (static_cast<size_t>(y) * W + x);
-        return std::array<int, 3>{p[0], p[1], p[2]};
-    };
+    const Sheet sheet = read_sheet(dir / "sheet.png");
+    ASSERT_EQ(sheet.W, 3 * (20 + 4) + 4);
+    auto at = [&](int x, int y) { return sheet.at(x, y); };
     EXPECT_EQ(at(23, 4), (std::array<int, 3>{255, 0, 0}));  // tile 0: the readable frame
     EXPECT_EQ(at(47, 4), (std::array<int, 3>{96, 0, 0}));   // tile 1: PNG over 16384 a side, missing
     EXPECT_EQ(at(71, 4), (std::array<int, 3>{96, 0, 0}));   // tile 2: EXR over 65536 a side, missing
