@@ -23,10 +23,30 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The bytes every image may keep in total. Images that name a buffer view each get their own
+// copy of it, so without this a 1.4 MB file of 400 images of one 1 MB view held 830 MB.
+struct ImageBudget {
+    uint64_t limit = 0;
+    uint64_t remaining = 0;
+    std::string over;  // the first image refused, and why
+};
+
 // Keeps the encoded bytes in Image::image (never decodes; OIIO does that in the renderer).
-bool keep_encoded_image(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
-                        const unsigned char* bytes, int size, void*) {
-    if (size > 0 && bytes) image->image.assign(bytes, bytes + size);
+bool keep_encoded_image(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
+                        const unsigned char* bytes, int size, void* user) {
+    auto& budget = *static_cast<ImageBudget*>(user);
+    if (size > 0 && static_cast<uint64_t>(size) > budget.remaining) {
+        if (budget.over.empty())
+            budget.over = "image " + std::to_string(index) + " (" + std::to_string(size) +
+                          " bytes) takes the file's images past the limit of " + std::to_string(budget.limit) +
+                          " bytes (" + std::to_string(budget.remaining) + " left)";
+        if (err) *err += budget.over;
+        return false;
+    }
+    if (size > 0 && bytes) {
+        image->image.assign(bytes, bytes + size);
+        budget.remaining -= static_cast<uint64_t>(size);
+    }
     image->width = image->height = image->component = -1;
     return true;
 }
@@ -349,7 +369,8 @@ Expected<GltfScene> parse_gltf_impl(std::span<const unsigned char> bytes, const 
 
     tinygltf::TinyGLTF loader;
     loader.SetFsCallbacks(callbacks);
-    loader.SetImageLoader(&keep_encoded_image, nullptr);
+    ImageBudget images{limits.max_image_bytes, limits.max_image_bytes, {}};
+    loader.SetImageLoader(&keep_encoded_image, &images);
     tinygltf::Model model;
     std::string err, warn;
     const std::string base_dir = folder.string();
@@ -357,6 +378,7 @@ Expected<GltfScene> parse_gltf_impl(std::span<const unsigned char> bytes, const 
                   : loader.LoadASCIIFromString(&model, &err, &warn, json.data(), unsigned(json.size()), base_dir);
     add_warnings(diag, loc, warn);
     if (!box.over_budget.empty()) return fail(loc, box.over_budget);
+    if (!images.over.empty()) return fail(loc, images.over);
     if (!ok && !box.refused_outside.empty()) return fail(loc, "refused " + box.refused_outside);
     if (!ok) return fail(loc, "tinygltf: " + first_line(err));
     if (!box.refused_outside.empty()) diag.warn(loc, "refused to open " + box.refused_outside);

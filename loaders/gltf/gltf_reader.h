@@ -24,6 +24,8 @@ namespace md3r {
 
 struct GltfLimits {
     uint64_t max_file_bytes = 256ull << 20;  // the file plus every external buffer/image it loads
+    uint64_t max_image_bytes = 256ull << 20; // the encoded bytes all its images keep (each image
+                                             // naming a buffer view gets its own copy of it)
     uint64_t max_vertices = 10'000'000;      // summed over all output primitives (after instancing)
     uint64_t max_triangles = 10'000'000;
 };

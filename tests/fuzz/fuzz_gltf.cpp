@@ -48,7 +48,8 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     using namespace md3r;
     GltfLimits limits;
-    limits.max_file_bytes = 1u << 20;  // the file plus what it loads
+    limits.max_file_bytes = 1u << 20;   // the file plus what it loads
+    limits.max_image_bytes = 1u << 20;  // what its images keep
     limits.max_vertices = 1u << 16;
     limits.max_triangles = 1u << 16;
     Diagnostics diags;
@@ -71,7 +72,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     FUZZ_CHECK(verts <= limits.max_vertices && tris <= limits.max_triangles);
     uint64_t image_bytes = 0;
     for (const GltfImage& im : s.images) image_bytes += im.encoded.size();
-    FUZZ_CHECK(image_bytes <= limits.max_file_bytes);
+    FUZZ_CHECK(image_bytes <= limits.max_image_bytes);
     for (const GltfMaterial& m : s.materials)
         FUZZ_CHECK(m.base_color_image >= -1 && m.base_color_image < static_cast<int>(s.images.size()));
     return 0;

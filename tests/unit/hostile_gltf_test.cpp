@@ -52,4 +52,34 @@ TEST(HostileGltf, JsonOfMoreThanAMillionValuesIsRefusedBeforeEitherDomIsBuilt) {
     EXPECT_TRUE(at.ok()) << at.error().str();
 }
 
+TEST(HostileGltf, ImagesSharingOneBufferViewAreHeldToTheImageByteLimit) {
+    // Each image naming a buffer view gets its own copy of the view: before the limit, a 1.4 MB
+    // file of 400 images of one 1 MB view held 830 MB. Here: a 4104-byte view (a PNG signature and
+    // zeros) and a limit of 10000 bytes, so two images fit and the third is refused.
+    auto dir = test::scratch_dir("hostile_gltf_images");
+    std::string bin = "\x89PNG\r\n\x1a\n";
+    bin.resize(4104, '\0');
+    std::ofstream(dir / "view.bin", std::ios::binary) << bin;
+    auto doc = [](int images) {
+        std::string json = R"({"asset":{"version":"2.0"},"buffers":[{"uri":"view.bin","byteLength":4104}],)"
+                           R"("bufferViews":[{"buffer":0,"byteLength":4104}],"images":[)";
+        for (int i = 0; i < images; ++i) json += std::string(i ? "," : "") + R"({"bufferView":0,"mimeType":"image/png"})";
+        return json + "]}";
+    };
+    std::ofstream(dir / "two.gltf") << doc(2);
+    std::ofstream(dir / "many.gltf") << doc(400);
+    GltfLimits limits;
+    limits.max_image_bytes = 10000;
+    Diagnostics d;
+    auto two = read_gltf(dir / "two.gltf", limits, d);
+    ASSERT_TRUE(two.ok()) << two.error().str();
+    ASSERT_EQ(two->images.size(), 2u);
+    EXPECT_EQ(two->images[1].encoded.size(), 4104u);
+    EXPECT_EQ(two->images[1].mime_type, "image/png");
+    auto many = read_gltf(dir / "many.gltf", limits, d);
+    ASSERT_FALSE(many.ok());
+    EXPECT_EQ(many.error().str(),
+              "many.gltf: image 2 (4104 bytes) takes the file's images past the limit of 10000 bytes (1792 left)");
+}
+
 }  // namespace
