@@ -138,7 +138,8 @@ for n in "${names[@]}"; do
   # Triage of slow-unit/timeout artifacts: an input that reruns alone in under 2 s was slow only
   # because the machine starved the fuzzer (nice, parallel builds); it is moved to starved/ and
   # listed, not counted as a finding. Anything else (crash, leak, real hang) stays a finding.
-  if [ "$rc" = 0 ] || [ "$rc" = 70 ]; then
+  # rc 70: libFuzzer's timeout exit; 72: interrupted (SIGINT), which is not a finding by itself.
+  if [ "$rc" = 0 ] || [ "$rc" = 70 ] || [ "$rc" = 72 ]; then
     shopt -s nullglob
     for a in "$bdir/artifacts/$n"/slow-unit-* "$bdir/artifacts/$n"/timeout-*; do
       t0=$(date +%s%N)
@@ -148,7 +149,9 @@ for n in "${names[@]}"; do
       fi
     done
     shopt -u nullglob
-    if [ "$rc" = 70 ] && [ -z "$(find "$bdir/artifacts/$n" -maxdepth 1 -type f)" ]; then rc=0; result=ok-starved; fi
+    if [ -z "$(find "$bdir/artifacts/$n" -maxdepth 1 -type f)" ]; then
+      case "$rc" in 70) rc=0; result=ok-starved;; 72) rc=0; result=ok-interrupted;; esac
+    fi
   fi
   if [ "$rc" != 0 ] || [ -n "$(find "$bdir/artifacts/$n" -maxdepth 1 -type f)" ]; then
     result="FINDING (rc $rc, see $log and $bdir/artifacts/$n/)"; status=1
