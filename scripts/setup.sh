@@ -13,10 +13,15 @@ if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: all ${#pkgs[@]} packages already installed"
   exit 0
 fi
-SUDO=""
-if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+# As root apt-get runs directly; otherwise through sudo, which must keep DEBIAN_FRONTEND. The command is
+# an array so that an empty prefix never leaves a stray flag in the command position (it did: "-E: not found").
+as_root=()
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null 2>&1 || { echo "setup: not root and no sudo: install as root: ${missing[*]}" >&2; exit 1; }
+  as_root=(sudo -E)
+fi
 echo "setup: installing ${#missing[@]} packages: ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO -E apt-get install -y -qq --no-install-recommends "${missing[@]}"
+"${as_root[@]}" apt-get update -qq
+"${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 echo "setup: done"
