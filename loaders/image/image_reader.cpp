@@ -55,7 +55,7 @@ Expected<ImageRGBA> decode_with(OIIO::ImageInput& in, const std::string& name, c
                                 std::span<const std::byte> bytes, const TgaHeader& tga, const ImageLoadOptions& opt) {
     const SourceLoc loc{name};
     OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);  // straight alpha; we premultiply in linear later
+    config.attribute("oiio:UnassociatedAlpha", 1);  // straight alpha: OIIO would premultiply (and lose alpha-0 colour)
     OIIO::ImageSpec spec;
     if (!in.open(name, spec, config)) {
         std::string err = in.geterror();

@@ -178,7 +178,10 @@ SurfaceMaterial resolve_surface_material(std::string_view skin_value, const Shad
     }
 
     using B = ShaderStage::Blend;
-    if (is_additive(first)) m.kind = Kind::Additive;
+    if (is_additive(first)) {
+        m.kind = Kind::Additive;
+        m.additive_alpha = first.blend == ShaderStage::Blend::Other && first.blend_src == "GL_SRC_ALPHA";
+    }
     else if (first.blend == B::Blend) m.kind = Kind::Translucent;
     else m.kind = alpha_stage ? Kind::Cutout : Kind::Opaque;
     m.unlit = first.rgb_gen != ShaderStage::RgbGen::LightingDiffuse;

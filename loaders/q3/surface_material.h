@@ -28,6 +28,7 @@ struct SurfaceMaterial {
     bool two_sided = false;   // cull none/twosided/disable
     bool back_sided = false;  // cull back: only back faces are drawn
     ShaderStage::AlphaFunc alpha_func = ShaderStage::AlphaFunc::None;
+    bool additive_alpha = false;  // Additive with blendFunc GL_SRC_ALPHA GL_ONE: alpha scales the glow
     bool unlit = false;       // rgbGen identity/const/wave/other, or no rgbGen (identityLighting)
     bool animated = false;    // some kept stage is time-dependent
     bool environment_overlay = false;  // some kept stage after the base uses tcGen environment

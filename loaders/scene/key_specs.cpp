@@ -92,7 +92,7 @@ const std::vector<KeySpec>& scene_key_specs() {
         {"ground.height", "float", "0", "ground height (Y) in metres"},
         {"ground.size", "float", "50", "side of the square ground in metres (> 0)"},
         {"ground.color", "[float, float, float]", "[0.5, 0.5, 0.5]", "albedo (0..1)"},
-        {"ground.shadow_catcher", "bool", "false", "ground only catches shadows (transparent film)"},
+        {"ground.shadow_catcher", "bool", "false", "ground only catches shadows: the frame is a premultiplied layer for a plate (docs/material.md)"},
         {"material.character", "string", "required", "[[character]] name"},
         {"material.surface", "string", "required", "MD3 surface name or \"*\""},
         {"material.roughness", "float", "-", "roughness override (0..1)"},

@@ -37,12 +37,12 @@ RTCGeometry EmbreeAccel::make_geometry(const TriangleMesh& m, Geom& rec) {
     for (int k = 0; k < rec.steps; ++k)
         rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, static_cast<unsigned>(k), RTC_FORMAT_FLOAT3,
                                    m.positions[k].data(), 0, 3 * sizeof(float), m.num_vertices);
-    if (m.alpha) {
-        rec.filter = std::make_unique<AlphaFilterData>();
+    if (needs_occluded_filter(m)) {
+        rec.filter = std::make_unique<RayFilterData>();
         rec.filter->mesh = &m;
         rtcSetGeometryUserData(g, rec.filter.get());
-        rtcSetGeometryIntersectFilterFunction(g, &alpha_filter);
-        rtcSetGeometryOccludedFilterFunction(g, &alpha_filter);
+        if (needs_intersect_filter(m)) rtcSetGeometryIntersectFilterFunction(g, &intersect_filter);
+        rtcSetGeometryOccludedFilterFunction(g, &occluded_filter);
     }
     return g;
 }

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "renderer/accel/accel.h"
-#include "renderer/accel/alpha_filter.h"
+#include "renderer/accel/ray_filter.h"
 #include "renderer/accel/embree_device.h"
 
 namespace md3r {
@@ -39,7 +39,7 @@ private:
         RTCGeometry g = nullptr;
         uint32_t mesh_id = 0;
         int steps = 1;
-        std::unique_ptr<AlphaFilterData> filter;
+        std::unique_ptr<RayFilterData> filter;
     };
     uint32_t add_mesh(const TriangleMesh& mesh, bool dynamic);
     RTCGeometry make_geometry(const TriangleMesh& mesh, Geom& rec);

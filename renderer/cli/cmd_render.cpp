@@ -109,7 +109,8 @@ int run_render(const RenderArgs& a) {
     }
 
     const bool preview = desc.output.preview && !a.no_preview;
-    const bool keep_alpha = desc.render.transparent_film || desc.ground.shadow_catcher;
+    const bool keep_alpha = desc.render.transparent_film && !desc.ground.shadow_catcher;
+    const bool over_backdrop = desc.ground.shadow_catcher;
     BatchOptions opts;
     opts.frames = frames;
     opts.skip_existing = a.skip_existing;
@@ -119,7 +120,7 @@ int run_render(const RenderArgs& a) {
         return out;
     };
     Shot* s = shot.get();
-    FrameRenderFn render_one = [s, &desc, preview, keep_alpha](int frame, const std::atomic<bool>& cancel) -> Expected<FrameJobResult> {
+    FrameRenderFn render_one = [s, &desc, preview, keep_alpha, over_backdrop](int frame, const std::atomic<bool>& cancel) -> Expected<FrameJobResult> {
         RenderProgress progress;
         // The batch's cancel flag stops the frame between tiles.
         progress.callback = [&](uint64_t, uint64_t) {
@@ -133,12 +134,14 @@ int run_render(const RenderArgs& a) {
         if (preview) out.preview = output_path(desc, desc.output.preview_path, frame);
         out.exposure = desc.render.exposure;
         out.keep_alpha = keep_alpha;
+        out.over_backdrop = over_backdrop;
         if (auto r = write_frame_outputs(*img, out); !r) return fail(r.error());
         FrameJobResult res;
         res.seconds = stats.seconds;
         res.spp = s->settings.spp;
         res.rays = stats.rays;
         res.mrays_per_s = stats.mrays_per_second();
+        res.rejected_samples = stats.rejected_samples;
         return res;
     };
     return run_batch(opts, render_one);

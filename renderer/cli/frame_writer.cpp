@@ -13,7 +13,8 @@ Expected<void> write_frame_outputs(const FrameImage& image, const FrameOutputs& 
     if (!out.preview.empty()) {
         PreviewOptions p;
         p.exposure = out.exposure;
-        p.keep_alpha = out.keep_alpha;
+        p.keep_alpha = out.keep_alpha && !out.over_backdrop;
+        if (out.over_backdrop) p.background = vec3(kPreviewBackdrop);
         if (auto r = write_preview(image, out.preview, p); !r) return fail(r.error());
     }
     return {};

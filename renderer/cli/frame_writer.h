@@ -13,7 +13,8 @@ struct FrameOutputs {
     std::filesystem::path exr;       // required
     std::filesystem::path preview;   // empty = none
     float exposure = 0.0f;
-    bool keep_alpha = false;          // PNG keeps the film's alpha (transparent film, shadow catcher)
+    bool keep_alpha = false;          // PNG keeps the film's alpha (transparent film)
+    bool over_backdrop = false;       // preview = the frame composited over kPreviewBackdrop (shadow catcher)
 };
 
 Expected<void> write_frame_outputs(const FrameImage& image, const FrameOutputs& out);

@@ -76,7 +76,10 @@ Material ShotState::make_material(const SurfaceMaterial& sm) {
     switch (sm.kind) {
         case SurfaceMaterial::Kind::Opaque: m.kind = Material::Opaque; break;
         case SurfaceMaterial::Kind::Cutout: m.kind = Material::Cutout; break;
-        case SurfaceMaterial::Kind::Additive: m.kind = Material::Additive; break;
+        case SurfaceMaterial::Kind::Additive:
+            m.kind = Material::Additive;
+            m.emission_uses_alpha = sm.additive_alpha;
+            break;
         case SurfaceMaterial::Kind::Translucent: m.kind = Material::Translucent; break;
         case SurfaceMaterial::Kind::Hidden: m.kind = Material::Hidden; break;
         case SurfaceMaterial::Kind::DefaultGrey:
@@ -115,6 +118,7 @@ Expected<ShotCharacter*> ShotState::add_character(const std::string& name, const
             b.mesh->alpha = alpha_mask(sm.alpha_image.empty() ? sm.image : sm.alpha_image, f);
             if (!b.mesh->alpha) mat.kind = Material::Opaque;
         }
+        b.mesh->visibility = mat.visibility();
         scene_.materials.push_back(std::move(mat));
     }
     characters_.push_back(std::move(c));
@@ -131,6 +135,7 @@ uint32_t ShotState::add_static_mesh(std::unique_ptr<TriangleMesh> mesh, Material
     uint32_t id = static_cast<uint32_t>(scene_.materials.size());
     scene_.materials.push_back(std::move(material));
     mesh->material = id;
+    mesh->visibility = scene_.materials[id].visibility();
     static_meshes_.push_back(std::move(mesh));
     return id;
 }

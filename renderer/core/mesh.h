@@ -25,6 +25,13 @@ struct AlphaMask {
     bool passes(float s, float t) const;
 };
 
+// How every ray type sees a mesh (docs/material.md, "One visibility rule"); set from its material,
+// applied by the accel's filter functions to closest-hit and shadow queries alike.
+struct MeshVisibility {
+    bool one_sided = false;  // back faces are invisible to every ray (the engine culls them)
+    bool occludes = true;    // false: shadow queries pass through (additive glow)
+};
+
 struct TriangleMesh {
     std::vector<uint32_t> indices;               // 3 per triangle, CCW front
     uint32_t num_vertices = 0;
@@ -35,6 +42,7 @@ struct TriangleMesh {
     std::vector<vec2> uvs;                       // empty if untextured
     uint32_t material = 0;                       // index into the scene's material table
     const AlphaMask* alpha = nullptr;            // non-null: alpha-tested (filter functions)
+    MeshVisibility visibility;                   // back-face culling and shadowing (filter functions)
     uint32_t object_id = 0, part_id = 0, surface_id = 0;  // for id AOVs
 
     uint32_t num_triangles() const { return static_cast<uint32_t>(indices.size() / 3); }

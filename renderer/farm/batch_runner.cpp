@@ -137,6 +137,7 @@ std::string frame_stats_json(int frame, double seconds, const FrameJobResult& r,
     std::ostringstream o;
     o << "{\"frame\": " << frame << ", \"seconds\": " << fixed(seconds, 4) << ", \"render_seconds\": " << fixed(r.seconds, 4)
       << ", \"spp\": " << r.spp << ", \"rays\": " << r.rays << ", \"mrays_per_s\": " << fixed(r.mrays_per_s, 3)
+      << ", \"rejected_samples\": " << r.rejected_samples
       << ", \"peak_rss_mb\": " << fixed(rss_mb, 1) << ", \"host\": \"" << json_escape(host) << "\", \"exit\": " << exit_status;
     if (!error.empty()) o << ", \"error\": \"" << json_escape(error) << "\"";
     o << "}\n";
@@ -278,6 +279,9 @@ int run_batch(const BatchOptions& opt, const FrameRenderFn& render) {
             rays += res.rays;
             log << "frame " << frame << " end " << fixed(secs, 3) << " s " << fixed(res.mrays_per_s, 2) << " Mrays/s " << count
                 << ": " << main_out << std::endl;
+            if (res.rejected_samples > 0)
+                log << "frame " << frame << " warning: " << res.rejected_samples
+                    << " samples had a NaN/Inf radiance and were dropped to zero" << std::endl;
             oc.state = FrameOutcome::State::Rendered;
             ++sum.rendered;
             write_sidecar(outs, frame, secs, res, 0, {});

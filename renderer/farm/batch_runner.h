@@ -30,6 +30,7 @@ struct FrameJobResult {
     int spp = 0;
     uint64_t rays = 0;
     double mrays_per_s = 0.0;
+    uint64_t rejected_samples = 0;  // NaN/Inf camera samples (renderer/integrator/render_scene.h)
 };
 
 // Renders AND writes one frame's outputs atomically; returns an Error on failure. It should poll

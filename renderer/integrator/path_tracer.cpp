@@ -59,27 +59,16 @@ SurfaceResult find_surface(const TraceContext& ctx, Ray ray, int depth, const Sa
         const TriangleMesh& mesh = accel.mesh(hit.mesh);
         const Material& mat = material_of(*ctx.scene, mesh.material);
         SurfaceHit sh = make_surface_hit(mesh, hit, ray);
+        // Back faces of one-sided meshes and cut-out texels never reach here: the accel's filters
+        // apply them to every ray type (renderer/accel/ray_filter.h).
+        if (cr) compute_st_derivatives(sh, *cr, ctx.diff_scale);
+        const vec4 base = mat.base_color(sh.uv, sh.dst_dx, sh.dst_dy);
         bool through = false;
-        vec4 base(1.0f);
-        if (mat.kind == Material::Hidden || (sh.back_face && !mat.two_sided)) {
+        if (mat.kind == Material::Additive) {
+            r.additive += vec3(base) * base.a * mat.emission_scale;
             through = true;
-        } else {
-            if (cr) compute_st_derivatives(sh, *cr, ctx.diff_scale);
-            base = mat.base_color(sh.uv, sh.dst_dx, sh.dst_dy);
-            switch (mat.kind) {
-                case Material::Additive:
-                    r.additive += vec3(base) * base.a * mat.emission_scale;
-                    through = true;
-                    break;
-                case Material::Cutout:
-                    through = base.a < mat.alpha_cutoff;
-                    break;
-                case Material::Translucent:
-                    through = rng.uniform(dim_pass(depth, pass)) >= base.a;
-                    break;
-                default:
-                    break;
-            }
+        } else if (mat.kind == Material::Translucent) {
+            through = rng.uniform(dim_pass(depth, pass)) >= base.a;
         }
         if (!through) {
             r.found = true;
@@ -96,15 +85,37 @@ SurfaceResult find_surface(const TraceContext& ctx, Ray ray, int depth, const Sa
     return r;
 }
 
-// Fraction of light arriving from `dir` over distance `dist` (0 blocked .. 1 free).
+// Nearest area light along the ray (index, distance), -1 if none. `skip`: a light not to test.
+int nearest_area_light(const LightList& lights, const Ray& ray, float& t_out, int skip = -1) {
+    int best = -1;
+    float best_t = ray.tmax;
+    for (size_t i = 0; i < lights.size(); ++i) {
+        if (lights[i]->infinite() || static_cast<int>(i) == skip) continue;
+        Ray r = ray;
+        r.tmax = best_t;
+        float t;
+        if (lights[i]->intersect(r, t) && t < best_t) {
+            best_t = t;
+            best = static_cast<int>(i);
+        }
+    }
+    t_out = best_t;
+    return best;
+}
+
+// Fraction of light arriving from `dir` over distance `dist` (0 blocked .. 1 free) from light
+// `target`. Surfaces obey the accel's visibility filters (as for camera and BSDF rays); other area
+// lights block, as they do for BSDF rays; Translucent surfaces attenuate by 1 - alpha.
 float transmittance(const TraceContext& ctx, const vec3& origin, const vec3& dir, float dist, float time,
-                    uint64_t& rays) {
+                    int target, uint64_t& rays) {
     Ray ray;
     ray.origin = origin;
     ray.dir = dir;
     ray.tmin = 0.0f;
     ray.tmax = std::isfinite(dist) ? dist * (1.0f - 1e-4f) : kInf;
     ray.time = time;
+    float t_light;
+    if (ctx.any_area_light && nearest_area_light(ctx.scene->lights, ray, t_light, target) >= 0) return 0.0f;
     const Accel& accel = *ctx.scene->accel;
     if (ctx.all_opaque) {
         ++rays;
@@ -118,19 +129,11 @@ float transmittance(const TraceContext& ctx, const vec3& origin, const vec3& dir
         const TriangleMesh& mesh = accel.mesh(hit.mesh);
         const Material& mat = material_of(*ctx.scene, mesh.material);
         const SurfaceHit sh = make_surface_hit(mesh, hit, ray);
-        switch (mat.kind) {
-            case Material::Hidden:
-            case Material::Additive:
-                break;
-            case Material::Cutout:
-                if (mat.base_color(sh.uv).a >= mat.alpha_cutoff) return 0.0f;
-                break;
-            case Material::Translucent:
-                T *= 1.0f - std::clamp(mat.base_color(sh.uv).a, 0.0f, 1.0f);
-                if (T <= 0.0f) return 0.0f;
-                break;
-            default:
-                return 0.0f;
+        if (mat.kind == Material::Translucent) {
+            T *= 1.0f - std::clamp(mat.base_color(sh.uv).a, 0.0f, 1.0f);
+            if (T <= 0.0f) return 0.0f;
+        } else if (mat.kind != Material::Additive) {
+            return 0.0f;
         }
         ray.origin = offset_for_direction(sh.p, sh.ng, ray.dir);
         ray.tmax = ray.tmax - hit.t;
@@ -139,25 +142,107 @@ float transmittance(const TraceContext& ctx, const vec3& origin, const vec3& dir
     return 0.0f;
 }
 
-// Nearest area light along the ray (index, distance), -1 if none.
-int nearest_area_light(const LightList& lights, const Ray& ray, float& t_out) {
-    int best = -1;
-    float best_t = ray.tmax;
-    for (size_t i = 0; i < lights.size(); ++i) {
-        if (lights[i]->infinite()) continue;
-        Ray r = ray;
-        r.tmax = best_t;
-        float t;
-        if (lights[i]->intersect(r, t) && t < best_t) {
-            best_t = t;
-            best = static_cast<int>(i);
-        }
+// One next-event sample at a surface point: which light (probability `prob`), its sample, and
+// the transmittance along the shadow ray. k-th of n_nee samples; `valid` is false when the sample
+// carries nothing (no light, zero pdf, below the geometric surface, blocked).
+struct DirectSample {
+    bool valid = false;
+    const Light* light = nullptr;
+    LightSample ls;
+    float prob = 0.0f;
+    float T = 0.0f;
+};
+
+DirectSample sample_direct(const TraceContext& ctx, const LightSelector& selector, const SurfaceHit& sh, int depth,
+                           int k, const SampleRng& rng, float time, uint64_t& rays, bool delta_only = false) {
+    DirectSample d;
+    const LightList& lights = ctx.scene->lights;
+    const uint32_t db = dim_base(depth);
+    d.prob = 1.0f;
+    const int li = selector.sample_all() ? k : selector.pick(rng.uniform(db), d.prob);
+    if (li < 0) return d;
+    d.light = lights[li].get();
+    if (delta_only && !d.light->delta()) return d;
+    const uint32_t dl = selector.sample_all() ? dim_light(depth, k) : db + 1;
+    d.ls = d.light->sample(sh.p, rng.uniform2(dl));
+    if (!(d.ls.pdf > 0.0f) || glm::dot(d.ls.wi, sh.ng) <= 0.0f) return d;
+    d.T = transmittance(ctx, offset_ray_origin(sh.p, sh.ng), d.ls.wi, d.ls.dist, time, li, rays);
+    d.valid = true;
+    return d;
+}
+
+int nee_count(const LightSelector& selector, const LightList& lights) {
+    return lights.empty() ? 0 : (selector.sample_all() ? static_cast<int>(lights.size()) : 1);
+}
+
+// First-hit AOVs of the camera sample.
+void record_first_hit(const RenderScene& scene, const SurfaceHit& sh, const vec3& albedo, float time, FilmSample& out) {
+    out.hit = true;
+    out.alpha = 1.0f;
+    out.albedo = albedo;
+    out.normal = sh.n;
+    const vec4 pc = scene.camera.world_to_camera(time) * vec4(sh.p, 1.0f);
+    out.depth = -pc.z;
+    const TriangleMesh& m = scene.accel->mesh(sh.mesh);
+    out.ids[0] = static_cast<float>(m.object_id + 1u);
+    out.ids[1] = static_cast<float>(m.part_id + 1u);
+    out.ids[2] = static_cast<float>(m.surface_id + 1u);
+    const int K = std::max(m.time_steps(), 1);
+    const vec3 p0 = mesh_point_at_step(m, sh.prim, sh.b1, sh.b2, 0);
+    const vec3 p1 = mesh_point_at_step(m, sh.prim, sh.b1, sh.b2, K - 1);
+    vec2 f0, f1;
+    if (scene.camera.project(p0, 0.0f, f0) && scene.camera.project(p1, 1.0f, f1)) out.motion = f1 - f0;
+}
+
+// Shadow catcher at the primary hit: direct light (luminance) with and without occluders; the film
+// turns their ratio into alpha.
+void shade_catcher(const TraceContext& ctx, const LightSelector& selector, const SurfaceHit& sh, const SampleRng& rng,
+                   float time, uint64_t& rays, FilmSample& out) {
+    out.catcher = true;
+    const int n = nee_count(selector, ctx.scene->lights);
+    for (int k = 0; k < n; ++k) {
+        const DirectSample d = sample_direct(ctx, selector, sh, 0, k, rng, time, rays);
+        if (!d.light || !(d.ls.pdf > 0.0f) || glm::dot(d.ls.wi, sh.ng) <= 0.0f) continue;
+        const float cosn = glm::dot(d.ls.wi, sh.n);
+        if (cosn <= 0.0f) continue;
+        const float e = luminance(d.ls.radiance) * cosn / (d.ls.pdf * d.prob);
+        out.catcher_unoccluded += e;
+        out.catcher_occluded += e * d.T;
     }
-    t_out = best_t;
-    return best;
+}
+
+// Next-event estimation at a path vertex (every light when there are few, else one picked).
+vec3 estimate_direct(const TraceContext& ctx, const LightSelector& selector, const SurfaceHit& sh, const Frame& frame,
+                     const Bsdf& bsdf, const vec3& wo, int depth, const SampleRng& rng, float time, uint64_t& rays) {
+    vec3 L(0.0f);
+    const Sampling mode = ctx.settings->sampling;
+    const int n = nee_count(selector, ctx.scene->lights);
+    for (int k = 0; k < n; ++k) {
+        // BSDF-only validation mode: only delta lights are sampled explicitly.
+        const DirectSample d = sample_direct(ctx, selector, sh, depth, k, rng, time, rays, mode == Sampling::Bsdf);
+        if (!d.valid || d.T <= 0.0f) continue;
+        const vec3 wi = frame.to_local(d.ls.wi);
+        const vec3 f = bsdf.eval(wo, wi) * std::max(0.0f, wi.z);
+        if (!(max_component(f * d.ls.radiance) > 0.0f)) continue;
+        const float pl = d.ls.pdf * d.prob;
+        float w = 1.0f;
+        if (!d.ls.delta && mode == Sampling::Mis) w = power_heuristic(pl, bsdf.pdf(wo, wi));
+        L += f * d.ls.radiance * (d.T * w / pl);
+    }
+    return L;
 }
 
 }  // namespace
+
+vec3 visible_shading_normal(const vec3& n, const vec3& ng, const vec3& wo) {
+    constexpr float kMinCos = 0.01f;
+    const float c = glm::dot(n, wo);
+    if (c >= kMinCos) return n;
+    const vec3 perp = n - c * wo;  // n projected onto the plane normal to wo
+    const float len = glm::length(perp);
+    if (!(len > 1e-6f)) return ng;
+    return glm::normalize(perp * (std::sqrt(1.0f - kMinCos * kMinCos) / len) + kMinCos * wo);
+}
 
 FilmSample trace_camera_sample(const TraceContext& ctx, const CameraRay& cr, const SampleRng& rng, uint64_t& rays) {
     const RenderScene& scene = *ctx.scene;
@@ -181,10 +266,7 @@ FilmSample trace_camera_sample(const TraceContext& ctx, const CameraRay& cr, con
             case Sampling::Bsdf: return 1.0f;
             case Sampling::Light: return 0.0f;
             case Sampling::Mis:
-            default: {
-                const float pl = selector.probability(0) * light.pdf(prev_p, dir);
-                return power_heuristic(prev_pdf, pl);
-            }
+            default: return power_heuristic(prev_pdf, selector.probability(0) * light.pdf(prev_p, dir));
         }
     };
 
@@ -201,92 +283,36 @@ FilmSample trace_camera_sample(const TraceContext& ctx, const CameraRay& cr, con
                 const Light& light = *lights[area];
                 L += beta * light.radiance(ray.dir) * bsdf_hit_weight(depth, light, ray.dir);
                 if (depth == 0) out.alpha = 1.0f;
-            } else {
-                const bool background = depth == 0;
-                if (!(background && set.transparent_film))
-                    for (const auto& lp : lights)
-                        if (lp->infinite()) L += beta * lp->radiance(ray.dir) * bsdf_hit_weight(depth, *lp, ray.dir);
+            } else if (!(depth == 0 && ctx.transparent_background)) {
+                for (const auto& lp : lights)
+                    if (lp->infinite()) L += beta * lp->radiance(ray.dir) * bsdf_hit_weight(depth, *lp, ray.dir);
             }
             break;
         }
 
-        const SurfaceHit& sh = sr.sh;
+        SurfaceHit sh = sr.sh;
         const Material& mat = *sr.mat;
         const vec3 base_rgb = vec3(sr.base);
-        if (depth == 0) {
-            out.hit = true;
-            out.alpha = 1.0f;
-            out.albedo = base_rgb;
-            out.normal = sh.n;
-            const vec4 pc = scene.camera.world_to_camera(time) * vec4(sh.p, 1.0f);
-            out.depth = -pc.z;
-            const TriangleMesh& m = scene.accel->mesh(sh.mesh);
-            out.ids[0] = static_cast<float>(m.object_id + 1u);
-            out.ids[1] = static_cast<float>(m.part_id + 1u);
-            out.ids[2] = static_cast<float>(m.surface_id + 1u);
-            const int K = std::max(m.time_steps(), 1);
-            const vec3 p0 = mesh_point_at_step(m, sh.prim, sh.b1, sh.b2, 0);
-            const vec3 p1 = mesh_point_at_step(m, sh.prim, sh.b1, sh.b2, K - 1);
-            vec2 f0, f1;
-            if (scene.camera.project(p0, 0.0f, f0) && scene.camera.project(p1, 1.0f, f1)) out.motion = f1 - f0;
-        }
+        const vec3 wo_world = -ray.dir;
+        sh.n = visible_shading_normal(sh.n, sh.ng, wo_world);
+        if (depth == 0) record_first_hit(scene, sh, base_rgb, time, out);
 
         if (mat.unlit) {
             L += beta * base_rgb;
             break;
         }
         if (mat.emissive()) L += beta * mat.emission * mat.emission_scale;
+        if (depth == 0 && mat.shadow_catcher) {
+            shade_catcher(ctx, selector, sh, rng, time, rays, out);
+            break;
+        }
+        if (depth >= set.max_depth) break;
 
-        const vec3 wo_world = -ray.dir;
         const Frame frame(sh.n);
         const vec3 wo = frame.to_local(wo_world);
         const Bsdf bsdf(base_rgb, mat.specular, mat.roughness);
         const uint32_t db = dim_base(depth);
-
-        if (depth == 0 && mat.shadow_catcher) {
-            // Direct light with and without occluders; the film turns the ratio into alpha.
-            out.catcher = true;
-            const int n_nee = selector.sample_all() ? static_cast<int>(lights.size()) : 1;
-            for (int k = 0; k < n_nee; ++k) {
-                float prob = 1.0f;
-                const int li = selector.sample_all() ? k : selector.pick(rng.uniform(db), prob);
-                if (li < 0) continue;
-                const uint32_t dl = selector.sample_all() ? dim_light(depth, k) : db + 1;
-                const LightSample ls = lights[li]->sample(sh.p, rng.uniform2(dl));
-                const float cosn = glm::dot(ls.wi, sh.n);
-                if (ls.pdf > 0.0f && cosn > 0.0f && glm::dot(ls.wi, sh.ng) > 0.0f) {
-                    const float e = luminance(ls.radiance) * cosn / (ls.pdf * prob);
-                    out.catcher_unoccluded += e;
-                    out.catcher_occluded +=
-                        e * transmittance(ctx, offset_ray_origin(sh.p, sh.ng), ls.wi, ls.dist, time, rays);
-                }
-            }
-            break;
-        }
-
-        if (depth >= set.max_depth) break;
-
-        // Next-event estimation: every light when there are few, else one picked uniformly.
-        const int n_nee = lights.empty() ? 0 : (selector.sample_all() ? static_cast<int>(lights.size()) : 1);
-        for (int k = 0; k < n_nee; ++k) {
-            float prob = 1.0f;
-            const int li = selector.sample_all() ? k : selector.pick(rng.uniform(db), prob);
-            const Light& light = *lights[li];
-            const bool do_nee = mode != Sampling::Bsdf || light.delta();
-            if (!do_nee) continue;
-            const uint32_t dl = selector.sample_all() ? dim_light(depth, k) : db + 1;
-            const LightSample ls = light.sample(sh.p, rng.uniform2(dl));
-            if (!(ls.pdf > 0.0f) || glm::dot(ls.wi, sh.ng) <= 0.0f) continue;
-            const vec3 wi = frame.to_local(ls.wi);
-            const vec3 f = bsdf.eval(wo, wi) * std::max(0.0f, wi.z);
-            if (!(max_component(f * ls.radiance) > 0.0f)) continue;
-            const float T = transmittance(ctx, offset_ray_origin(sh.p, sh.ng), ls.wi, ls.dist, time, rays);
-            if (T <= 0.0f) continue;
-            const float pl = ls.pdf * prob;
-            float w = 1.0f;
-            if (!ls.delta && mode == Sampling::Mis) w = power_heuristic(pl, bsdf.pdf(wo, wi));
-            L += beta * f * ls.radiance * (T * w / pl);
-        }
+        L += beta * estimate_direct(ctx, selector, sh, frame, bsdf, wo, depth, rng, time, rays);
 
         // BSDF sampling for the next segment.
         const BsdfSample bs = bsdf.sample(wo, vec3(rng.uniform(db + 3), rng.uniform(db + 4), rng.uniform(db + 5)));
@@ -294,7 +320,7 @@ FilmSample trace_camera_sample(const TraceContext& ctx, const CameraRay& cr, con
         const vec3 wi_world = glm::normalize(frame.to_world(bs.wi));
         if (glm::dot(wi_world, sh.ng) <= 0.0f) break;  // below the geometric surface
         beta *= bs.weight;
-        if (!(max_component(beta) > 0.0f) || !std::isfinite(max_component(beta))) break;
+        if (!(max_component(beta) > 0.0f) || !std::isfinite(beta.r + beta.g + beta.b)) break;  // any channel
         prev_pdf = bs.pdf;
         prev_p = sh.p;
 
@@ -310,8 +336,7 @@ FilmSample trace_camera_sample(const TraceContext& ctx, const CameraRay& cr, con
         ray.tmax = kInf;
         ray.time = time;
     }
-    out.radiance = L;
-    if (out.catcher) out.radiance = vec3(0.0f);
+    out.radiance = out.catcher ? vec3(0.0f) : L;
     return out;
 }
 

@@ -1,13 +1,14 @@
 // renderer/integrator/path_tracer.h — radiance and first-hit AOVs of one camera sample.
 //
-// Unidirectional path tracer: next-event estimation (one light picked uniformly) + BSDF sampling
-// combined with the power heuristic, for every light type including environments and the sun
-// disk; Russian roulette from rr_start_depth; one ray.time for the whole path. Surfaces the
-// engine would not draw (back faces of one-sided meshes, Hidden, Cutout below the cutoff,
-// Translucent with probability 1 - alpha) let the ray continue; Additive surfaces add their
-// emission and let it continue. Shadow rays pass through Hidden/Additive/Cutout holes, are
-// attenuated by (1 - alpha) through Translucent surfaces, and are blocked by any other surface
-// whichever side faces them.
+// Unidirectional path tracer: next-event estimation (every light when there are few, else one
+// picked uniformly) + BSDF sampling combined with the power heuristic, for every light type
+// including environments and the sun disk; Russian roulette from rr_start_depth; one ray.time for
+// the whole path. One visibility rule for every ray type (docs/material.md): back faces of
+// one-sided meshes and cut-out texels are rejected inside the accel (renderer/accel/ray_filter.h),
+// Additive surfaces add their emission and let camera/BSDF rays continue and never shadow,
+// Translucent ones pass camera/BSDF rays with probability 1 - alpha and attenuate shadow rays by
+// 1 - alpha; area lights block every ray but the shadow ray aimed at them. A shading normal facing
+// away from the viewer is bent into the visible hemisphere (visible_shading_normal).
 #pragma once
 
 #include <cstdint>
@@ -21,9 +22,15 @@ namespace md3r {
 struct TraceContext {
     const RenderScene* scene = nullptr;
     const RenderSettings* settings = nullptr;
-    bool all_opaque = true;   // shadow rays may use Accel::occluded
+    bool all_opaque = true;   // no Translucent material: shadow rays may use Accel::occluded
+    bool any_area_light = false;         // shadow rays test the area lights
+    bool transparent_background = false; // camera rays that escape add nothing (transparent film, catcher)
     float diff_scale = 1.0f;  // ray-differential scale (1/sqrt(spp), >= 1/8)
 };
+
+// The shading normal n if it faces wo (cos >= 0.01), else n bent towards wo in the plane of n and
+// wo until cos = 0.01 (ng when n = -wo): a silhouette sample is shaded, not black.
+vec3 visible_shading_normal(const vec3& n, const vec3& ng, const vec3& wo);
 
 // RNG dimensions 0..4 are the film (0,1), lens (2,3) and time (4) samples of the caller.
 FilmSample trace_camera_sample(const TraceContext& ctx, const CameraRay& cr, const SampleRng& rng, uint64_t& rays);

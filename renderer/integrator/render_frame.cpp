@@ -19,10 +19,24 @@ namespace md3r {
 
 namespace {
 
+// Shadow rays need the pass-through loop only for Translucent materials (the accel's filters
+// handle one-sided, cut-out and shadowless meshes).
 bool materials_all_opaque(const RenderScene& scene) {
     for (const auto& m : scene.materials)
-        if (m.kind != Material::Opaque) return false;
+        if (m.kind == Material::Translucent) return false;
     return true;
+}
+
+bool any_shadow_catcher(const RenderScene& scene) {
+    for (const auto& m : scene.materials)
+        if (m.shadow_catcher) return true;
+    return false;
+}
+
+bool any_area_light(const RenderScene& scene) {
+    for (const auto& l : scene.lights)
+        if (!l->infinite()) return true;
+    return false;
 }
 
 }  // namespace
@@ -50,12 +64,15 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
     ctx.scene = &local;
     ctx.settings = &settings;
     ctx.all_opaque = materials_all_opaque(local);
+    ctx.any_area_light = any_area_light(local);
+    // A shadow catcher's frame is a premultiplied layer for a plate: the background is empty.
+    ctx.transparent_background = settings.transparent_film || any_shadow_catcher(local);
     ctx.diff_scale = std::max(0.125f, 1.0f / std::sqrt(static_cast<float>(settings.spp)));
 
     const PixelFilter filter{settings.filter, settings.filter_radius};
     Film film(settings.width, settings.height);
     const std::vector<Tile> tiles = make_tiles(settings.width, settings.height, settings.tile_size);
-    std::vector<uint64_t> tile_rays(tiles.size(), 0);
+    std::vector<uint64_t> tile_rays(tiles.size(), 0), tile_rejected(tiles.size(), 0);
     const uint64_t total = static_cast<uint64_t>(settings.width) * settings.height * settings.spp;
     std::atomic<bool> cancelled{false};
 
@@ -65,7 +82,7 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
             return;
         }
         ScopedFtzDaz ftz;
-        uint64_t rays = 0;
+        uint64_t rays = 0, rejected = 0;
         const float spp_f = static_cast<float>(settings.spp);
         for (int y = tile.y0; y < tile.y1; ++y)
             for (int x = tile.x0; x < tile.x1; ++x) {
@@ -80,11 +97,16 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
                     t = std::clamp(t, 0.0f, 0.99999994f);
                     const vec2 film_pos(static_cast<float>(x) + 0.5f + off.x, static_cast<float>(y) + 0.5f + off.y);
                     const CameraRay cr = local.camera.generate_ray(film_pos, rng.uniform2(2), t);
-                    const FilmSample fs = trace_camera_sample(ctx, cr, rng, rays);
+                    FilmSample fs = trace_camera_sample(ctx, cr, rng, rays);
+                    if (!std::isfinite(fs.radiance.r + fs.radiance.g + fs.radiance.b)) {
+                        ++rejected;  // counted and reported (stats, sidecar, log), never silently zeroed
+                        fs.radiance = vec3(0.0f);
+                    }
                     film.add(x, y, fs, off, w);
                 }
             }
         tile_rays[tile.index] = rays;
+        tile_rejected[tile.index] = rejected;
         if (progress) {
             const uint64_t n = static_cast<uint64_t>(tile.x1 - tile.x0) * (tile.y1 - tile.y0) * settings.spp;
             const uint64_t done = progress->samples_done.fetch_add(n) + n;
@@ -104,8 +126,9 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
     });
     if (cancelled.load()) return fail(SourceLoc{}, "render cancelled");
 
-    uint64_t rays = 0;
+    uint64_t rays = 0, rejected = 0;
     for (uint64_t r : tile_rays) rays += r;
+    for (uint64_t r : tile_rejected) rejected += r;
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
 
     FrameImage img = film.resolve();
@@ -117,9 +140,11 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
     RenderStats st;
     st.rays = rays;
     st.camera_samples = total;
+    st.rejected_samples = rejected;
     st.seconds = seconds;
     img.extra["rays"] = std::to_string(rays);
     img.extra["mrays_per_s"] = std::to_string(st.mrays_per_second());
+    img.extra["rejected_samples"] = std::to_string(rejected);
     if (stats) *stats = st;
     return img;
 }

@@ -57,6 +57,7 @@ struct RenderProgress {
 struct RenderStats {
     uint64_t rays = 0;            // closest-hit + shadow queries, summed over tiles in tile order
     uint64_t camera_samples = 0;
+    uint64_t rejected_samples = 0;  // camera samples whose radiance was NaN/Inf (dropped to 0, reported)
     double seconds = 0.0;
     double mrays_per_second() const { return seconds > 0.0 ? static_cast<double>(rays) / seconds * 1e-6 : 0.0; }
 };

@@ -70,10 +70,11 @@ bool QuadLight::hit(const vec3& o, const vec3& d, float tmin, float tmax, float&
     if (std::fabs(dn) < 1e-12f || area_ <= 0.0f) return false;
     const float tt = glm::dot(o_ - o, n_) / dn;
     if (!(tt > tmin && tt < tmax)) return false;
+    // Parallelogram coordinates of the hit: q = a e1 + b e2 with e1 x e2 = area n, so
+    // a = (q x e2).n / area and b = (e1 x q).n / area (exact for any angle between the edges).
     const vec3 q = o + tt * d - o_;
-    const float a = glm::dot(q, e1_) / glm::dot(e1_, e1_);
-    const float b = glm::dot(q, e2_) / glm::dot(e2_, e2_);
-    // e1, e2 are assumed orthogonal (a rectangle).
+    const float a = glm::dot(glm::cross(q, e2_), n_) / area_;
+    const float b = glm::dot(glm::cross(e1_, q), n_) / area_;
     if (a < 0.0f || a > 1.0f || b < 0.0f || b > 1.0f) return false;
     t = tt;
     return true;

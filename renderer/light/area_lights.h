@@ -2,9 +2,10 @@
 //
 // `radiance` is the emitted radiance of the surface. The sphere emits from its whole surface and is
 // sampled by the cone it subtends (uniform in solid angle; area sampling of the visible cap when
-// the point is inside is not supported: pdf 0). The quad (corner + edges e1, e2) emits from its
-// front side, normal = normalize(e1 × e2), and is sampled uniformly by area, converted to solid
-// angle: pdf = dist² / (area · |cos θ_light|).
+// the point is inside is not supported: pdf 0). The quad is a parallelogram (corner + edges e1, e2,
+// any angle between them), emits from its front side, normal = normalize(e1 × e2), area |e1 × e2|,
+// and is sampled uniformly by area, converted to solid angle: pdf = dist² / (area · |cos θ_light|).
+// Both lights are opaque to every ray but the shadow ray aimed at them (docs/material.md).
 #pragma once
 
 #include "renderer/light/light.h"

@@ -2,8 +2,8 @@
 //
 // All pdfs are per unit solid angle at the shading point. Infinite lights (environments, sun)
 // are reached by rays that miss the scene; area lights (sphere, quad) are analytic shapes that
-// are not in the accel: the integrator intersects them itself (intersect()). Lights do not
-// occlude one another.
+// are not in the accel: the integrator intersects them itself (intersect()); an area light blocks
+// camera, BSDF and shadow rays alike, except the shadow ray aimed at it.
 #pragma once
 
 #include <limits>

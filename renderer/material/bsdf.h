@@ -1,10 +1,17 @@
-// renderer/material/bsdf.h — Lambert diffuse + GGX microfacet specular with Schlick Fresnel.
+// renderer/material/bsdf.h — the surface BSDF: energy-conserving, reciprocal diffuse + dielectric
+// GGX specular (docs/material.md).
 //
-// All directions are in the local shading frame (n = +Z), both pointing away from the surface.
-// eval() returns f(wo, wi) (without the cosine); sample() returns wi, pdf and the sample weight
-// f·|cos θi|/pdf. Energy: the diffuse lobe is scaled by (1 - F(cos θo)) so that the specular
-// lobe's reflectance is taken out of it (white furnace ≤ 1). Schlick uses F90 = min(1, 50·F0)
-// (specular = 0 turns the specular lobe off entirely, giving a pure Lambertian).
+// f = f_ss + f_ms + f_d, all in the local shading frame (n = +Z), both directions pointing away:
+// - f_ss: single-scatter GGX, D G1(wo) G1(wi) F(wo.h) / (4 mu_o mu_i), Schlick F with F0 = specular,
+//   F90 = min(1, 50 F0) (specular = 0 turns the specular lobes off: a pure Lambertian);
+// - f_ms: the energy single scattering loses, given back Kulla–Conty style:
+//   k (1 - E1(mu_o)) (1 - E1(mu_i)) / (pi (1 - E1avg)), k = Favg^2 E1avg / (1 - Favg (1 - E1avg));
+// - f_d: diffuse of the light the specular lobes do not reflect,
+//   albedo (1 - Es(mu_o)) (1 - Es(mu_i)) / (pi (1 - Esavg)), Es = albedo of f_ss + f_ms.
+// Each term is symmetric in (wo, wi), and for albedo 1 the directional albedo is 1 at every angle
+// (up to the tables' integration error, < 0.1 %). eval() returns f (no cosine); sample() returns
+// wi, pdf and the weight f·|cos θi|/pdf; each term is sampled by its own density (f_ss by visible
+// normals, f_ms by its tabulated (1 - E1) mu shape, f_d by the cosine), chosen by its albedo share.
 #pragma once
 
 #include "loaders/base/math.h"
@@ -20,13 +27,15 @@ struct BsdfSample {
 
 class Bsdf {
 public:
-    Bsdf() = default;
+    Bsdf() : Bsdf(vec3(0.8f), 0.04f, 0.6f) {}
     Bsdf(const vec3& diffuse_albedo, float f0, float roughness);
 
     vec3 eval(const vec3& wo, const vec3& wi) const;
     float pdf(const vec3& wo, const vec3& wi) const;
     // u: three uniforms (lobe choice, 2D direction).
     BsdfSample sample(const vec3& wo, const vec3& u) const;
+    // Directional albedo int f cos dwi for view cosine mu (from the energy tables).
+    vec3 albedo_at(float mu) const;
 
     float alpha() const { return alpha_; }
     vec3 albedo() const { return diffuse_; }
@@ -34,9 +43,22 @@ public:
 private:
     vec3 diffuse_{0.8f};
     float f0_ = 0.04f, f90_ = 1.0f;
-    float alpha_ = 0.36f;
+    float roughness_ = 0.6f, alpha_ = 0.36f;
+    float ms_albedo_ = 0.0f;   // Kulla–Conty k: f_ms's albedo is k (1 - E1(mu))
+    float ms_k_ = 0.0f;        // k / (pi (1 - E1avg)), f_ms's constant; 0 without specular
+    float diffuse_norm_ = 0.0f;  // 1 / (pi (1 - Esavg))
+    bool specular_on() const { return f90_ > 0.0f; }
     float fresnel(float c) const;
-    float spec_probability(const vec3& wo) const;
+    // Per-direction energy terms: 1 - E1(mu) and 1 - Es(mu).
+    struct Energy {
+        float ms = 0.0f, diffuse = 1.0f, single = 0.0f;  // single = albedo of f_ss
+    };
+    Energy energy(float mu) const;
+    // Probabilities of sampling f_ss (visible normals), f_ms (ggx_ms_sample_mu) and f_d (cosine).
+    struct Lobes {
+        float single = 0.0f, ms = 0.0f, diffuse = 0.0f;
+    };
+    Lobes lobes(const Energy& eo) const;
 };
 
 }  // namespace md3r

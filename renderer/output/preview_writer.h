@@ -12,6 +12,10 @@
 
 namespace md3r {
 
+// Linear grey (18 %, photographic middle grey) that shadow-catcher previews are composited over, so
+// the PNG shows what the EXR gives "over" a plate.
+inline constexpr float kPreviewBackdrop = 0.18f;
+
 struct PreviewOptions {
     float exposure = 0.0f;     // stops: colour * 2^exposure before encoding
     bool keep_alpha = false;   // PNG only: write RGBA (un-premultiplied, as PNG stores it)

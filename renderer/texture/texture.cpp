@@ -1,5 +1,6 @@
-// renderer/texture/texture.cpp — MIP pyramid construction (exact area averaging of premultiplied
-// RGBA, any size), wrap-addressed bilinear lookups, trilinear LOD selection, alpha masks.
+// renderer/texture/texture.cpp — MIP pyramid construction (exact area averaging of straight RGBA,
+// each channel on its own, any size), wrap-addressed bilinear lookups, trilinear LOD selection,
+// alpha masks.
 #include "renderer/texture/texture.h"
 
 #include <algorithm>
@@ -45,11 +46,6 @@ inline float wrap01(float v) {
     return f >= 1.0f ? 0.0f : f;
 }
 
-vec4 straighten(vec4 p) {
-    if (p.a > 0.0f) return vec4(vec3(p) / p.a, std::min(p.a, 1.0f));
-    return vec4(0.0f);
-}
-
 }  // namespace
 
 std::shared_ptr<const Texture> Texture::create(const ImageRGBA& image) {
@@ -67,7 +63,7 @@ std::shared_ptr<const Texture> Texture::create(const ImageRGBA& image) {
         if (a < 1.0f) tex->has_alpha_ = true;
         for (int c = 0; c < 3; ++c) {
             const float v = image.pixels[i + c];
-            l0.rgba[i + c] = (std::isfinite(v) ? std::max(v, 0.0f) : 0.0f) * a;
+            l0.rgba[i + c] = std::isfinite(v) ? std::max(v, 0.0f) : 0.0f;  // straight: alpha never touches colour
         }
         l0.rgba[i + 3] = a;
     }
@@ -90,7 +86,7 @@ std::shared_ptr<const Texture> Texture::constant(const vec4& rgba) {
     Level l;
     l.w = l.h = 1;
     const float a = std::isfinite(rgba.a) ? std::clamp(rgba.a, 0.0f, 1.0f) : 1.0f;
-    l.rgba = {rgba.r * a, rgba.g * a, rgba.b * a, a};
+    l.rgba = {rgba.r, rgba.g, rgba.b, a};
     tex->has_alpha_ = a < 1.0f;
     tex->levels_.push_back(std::move(l));
     return tex;
@@ -122,14 +118,14 @@ float Texture::lod(vec2 dst_dx, vec2 dst_dy) const {
 
 vec4 Texture::sample_lod(vec2 st, float lod) const {
     const int top = static_cast<int>(levels_.size()) - 1;
-    if (!(lod > 0.0f)) return straighten(bilinear(levels_[0], st));  // also catches NaN
-    if (lod >= static_cast<float>(top)) return straighten(bilinear(levels_[top], st));
+    if (!(lod > 0.0f)) return bilinear(levels_[0], st);  // also catches NaN
+    if (lod >= static_cast<float>(top)) return bilinear(levels_[top], st);
     const int l0 = static_cast<int>(std::floor(lod));
     const float f = lod - static_cast<float>(l0);
     const vec4 a = bilinear(levels_[l0], st);
-    if (f <= 0.0f) return straighten(a);
+    if (f <= 0.0f) return a;
     const vec4 b = bilinear(levels_[l0 + 1], st);
-    return straighten(a * (1.0f - f) + b * f);
+    return a * (1.0f - f) + b * f;
 }
 
 vec4 Texture::sample(vec2 st, vec2 dst_dx, vec2 dst_dy) const { return sample_lod(st, lod(dst_dx, dst_dy)); }
@@ -143,12 +139,11 @@ int Texture::level_height(int level) const { return levels_[std::clamp(level, 0,
 
 vec3 Texture::average() const {
     const Level& l = levels_[0];
-    double sum[4] = {0, 0, 0, 0};
+    double sum[3] = {0, 0, 0};
     for (size_t i = 0; i < l.rgba.size(); i += 4)
-        for (int c = 0; c < 4; ++c) sum[c] += l.rgba[i + c];
-    if (sum[3] <= 0.0) return vec3(0.0f);
-    return vec3(static_cast<float>(sum[0] / sum[3]), static_cast<float>(sum[1] / sum[3]),
-                static_cast<float>(sum[2] / sum[3]));
+        for (int c = 0; c < 3; ++c) sum[c] += l.rgba[i + c];
+    const double n = std::max<double>(1.0, static_cast<double>(l.rgba.size() / 4));
+    return vec3(static_cast<float>(sum[0] / n), static_cast<float>(sum[1] / n), static_cast<float>(sum[2] / n));
 }
 
 AlphaMask make_alpha_mask(const ImageRGBA& image, AlphaMask::Func func) {

@@ -1,6 +1,9 @@
 // renderer/texture/texture.h — in-memory MIP-mapped RGBA textures and filtered lookups.
 //
-// Built from a linear, straight-alpha ImageRGBA; stored premultiplied so filtering is correct.
+// Built from a linear, straight-alpha ImageRGBA and stored straight: colour and alpha are filtered
+// each on its own, as the engine's GL texture units do, so a texel's colour survives alpha 0 (team
+// skins have alpha 0 on most texels and are drawn opaque). What alpha means is the material's
+// business (renderer/material/material.h).
 // Lookups take (s, t) in MD3/Q3 convention (t = 0 at the top, wrap addressing) and the screen-space
 // derivatives of (s, t) from ray differentials; zero derivatives give a bilinear lookup of level 0.
 #pragma once
@@ -20,13 +23,13 @@ public:
     // A 1x1 constant texture.
     static std::shared_ptr<const Texture> constant(const vec4& rgba);
 
-    // Trilinear filtered lookup; returns linear RGB with *straight* alpha in .a.
+    // Trilinear filtered lookup; returns straight linear RGB and alpha in .a.
     vec4 sample(vec2 st, vec2 dst_dx = vec2(0.0f), vec2 dst_dy = vec2(0.0f)) const;
     int width() const;
     int height() const;
     int levels() const;
     bool has_alpha() const;  // any texel with alpha < 1
-    vec3 average() const;    // mean colour of level 0 (alpha-weighted, = the 1x1 level's straight colour)
+    vec3 average() const;    // mean colour of level 0 (= the 1x1 level's colour; alpha plays no part)
 
     // Bilinear lookup of one fractional MIP level (0 = full resolution, clamped to [0, levels-1]),
     // trilinear between floor(lod) and floor(lod)+1; straight alpha. sample() = sample_lod(st, lod(...)).
@@ -39,7 +42,7 @@ public:
 private:
     struct Level {
         int w = 0, h = 0;
-        std::vector<float> rgba;  // premultiplied
+        std::vector<float> rgba;  // straight
     };
     std::vector<Level> levels_;
     bool has_alpha_ = false;

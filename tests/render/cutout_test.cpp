@@ -10,20 +10,31 @@ namespace md3r::test {
 
 namespace {
 
-// 64x64 texture: s < 0.5 transparent (alpha 0), s >= 0.5 opaque.
-std::shared_ptr<const Texture> half_alpha_texture() {
+// 64x64 image: s < 0.5 transparent (alpha 0), s >= 0.5 opaque.
+ImageRGBA half_alpha_image() {
     ImageRGBA im;
     im.width = im.height = 64;
     im.pixels.assign(4 * 64 * 64, 1.0f);
     for (int y = 0; y < 64; ++y)
         for (int x = 0; x < 32; ++x) im.at(x, y)[3] = 0.0f;
-    return Texture::create(im);
+    return im;
 }
 
 Material cutout() {
     Material m = lambert(vec3(0.8f));
     m.kind = Material::Cutout;
-    m.base = half_alpha_texture();
+    m.base = Texture::create(half_alpha_image());
+    return m;
+}
+
+// The alpha test lives in the accel (one rule for every ray): the mesh carries the mask.
+const AlphaMask* half_alpha_mask() {
+    static const AlphaMask mask = make_alpha_mask(half_alpha_image(), AlphaMask::Func::GE128);
+    return &mask;
+}
+
+TriangleMesh masked(TriangleMesh m) {
+    m.alpha = half_alpha_mask();
     return m;
 }
 
@@ -32,7 +43,7 @@ Material cutout() {
 TEST(Cutout, CameraRaysPassTransparentTexels) {
     TestScene ts;
     // Quad facing the camera (+Z), s runs along +x, filling the view.
-    ts.add(make_quad(vec3(-2, -2, -3), vec3(4, 0, 0), vec3(0, 4, 0)), cutout());
+    ts.add(masked(make_quad(vec3(-2, -2, -3), vec3(4, 0, 0), vec3(0, 4, 0))), cutout());
     ASSERT_TRUE(ts.commit());
     ts.scene.lights.push_back(std::make_shared<ConstantEnvironment>(vec3(1.0f)));
     look(ts.scene.camera, vec3(0), vec3(0, 0, -1), vec3(0, 1, 0), 30.0f);
@@ -49,7 +60,7 @@ TEST(Cutout, ShadowRaysPassTransparentTexels) {
     ts.add(make_ground(0.0f, 50.0f), lambert(vec3(rho)));
     // Occluder at y = 1 facing down (its back faces the camera above, so camera rays skip it),
     // s along +x: the -x half is transparent.
-    ts.add(make_quad(vec3(-1, 1, -1), vec3(2, 0, 0), vec3(0, 0, 2)), cutout());
+    ts.add(masked(make_quad(vec3(-1, 1, -1), vec3(2, 0, 0), vec3(0, 0, 2))), cutout());
     ASSERT_TRUE(ts.commit());
     ts.scene.lights.push_back(std::make_shared<SunLight>(vec3(0, 1, 0), 0.0f, vec3(E)));
     look(ts.scene.camera, vec3(0, 3, 0), vec3(0), vec3(0, 0, -1), 20.0f);  // sees [-0.53, 0.53]^2

@@ -94,6 +94,7 @@ struct TestScene {
     // Adds the mesh with a new material; returns the mesh's material index.
     uint32_t add(TriangleMesh m, const Material& mat, bool dynamic = false) {
         m.material = static_cast<uint32_t>(scene.materials.size());
+        m.visibility = mat.visibility();
         scene.materials.push_back(mat);
         meshes.push_back(std::make_unique<TriangleMesh>(std::move(m)));
         if (dynamic)

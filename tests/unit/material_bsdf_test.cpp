@@ -1,6 +1,9 @@
-// tests/unit/material_bsdf_test.cpp — BSDF sanity: white-furnace energy of the sample weights <= 1,
-// the pdf integrates (numerically, over the hemisphere) to the probability that sample() returns
-// a direction, sample() reports the same pdf as pdf(), and eval is reciprocal for the GGX lobe.
+// tests/unit/material_bsdf_test.cpp — the BSDF's energy and consistency: the white furnace holds to
+// 0.5 % at every view angle up to 89 deg for every roughness and specular value (directional albedo
+// estimated by the BSDF's own importance sampling on a low-discrepancy set, with its standard error
+// required to be far below the bound), the tables' albedo_at() matches that estimate, eval is
+// reciprocal, the pdf integrates to the probability that sample() returns a direction, and sample()
+// reports the same pdf and weight as pdf() and eval().
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -47,21 +50,83 @@ McResult mc(const Bsdf& b, const vec3& wo, int n) {
     return r;
 }
 
+// Directional albedo int f cos dwi by sample() (channel g): mean and standard error of n i.i.d.
+// sample weights. (Quasi-random points were tried and rejected: conditioning a Kronecker sequence on
+// the lobe-choice dimension leaves the direction dimensions badly distributed, a bias of ~0.3 %.)
+struct Albedo {
+    double mean = 0.0, stderr_ = 0.0;
+};
+
+Albedo albedo_mc(const Bsdf& b, const vec3& wo, int n) {
+    double sum = 0.0, sum2 = 0.0;
+    for (int i = 0; i < n; ++i) {
+        const SampleRng rng(21, 0, i, 0, 0);
+        const BsdfSample s = b.sample(wo, vec3(rng.uniform(0), rng.uniform(1), rng.uniform(2)));
+        const double w = s.ok ? s.weight.g : 0.0;
+        sum += w;
+        sum2 += w * w;
+    }
+    Albedo r;
+    r.mean = sum / n;
+    r.stderr_ = std::sqrt(std::max(0.0, sum2 / n - r.mean * r.mean) / (n - 1));
+    return r;
+}
+
 }  // namespace
 
-class BsdfParams : public ::testing::TestWithParam<std::tuple<float, float>> {};
+// White furnace of the BSDF alone: albedo 1 reflects all energy at every angle, for every roughness
+// (on and between the table's nodes) and every specular value: |mean - 1| + 5 sigma <= 0.5 %.
+class BsdfFurnace : public ::testing::TestWithParam<std::tuple<float, float>> {};
 
-TEST_P(BsdfParams, WhiteFurnaceEnergyAtMostOne) {
-    const auto [roughness, theta] = GetParam();
-    const Bsdf b(vec3(1.0f), 0.04f, roughness);
-    const vec3 wo = dir_from_theta(theta);
-    const int n = 200000;
-    const McResult r = mc(b, wo, n);
-    // Per-sample weights are bounded by a few units here; 5 sigma of the mean is < 0.01.
-    EXPECT_LE(r.energy, 1.0 + 0.01) << "roughness " << roughness << " theta " << theta;
-    // Single-scattering GGX loses energy when rough and grazing (about 22% at roughness 1, 75 deg).
-    EXPECT_GT(r.energy, 0.7);
+TEST_P(BsdfFurnace, WhiteAlbedoReflectsEverythingUpTo89Degrees) {
+    const auto [roughness, specular] = GetParam();
+    const Bsdf b(vec3(1.0f), specular, roughness);
+    for (float deg : {0.0f, 60.0f, 80.0f, 85.0f, 88.0f, 89.0f}) {
+        const vec3 wo = dir_from_theta(glm::radians(deg));
+        const Albedo a = albedo_mc(b, wo, 1 << 19);
+        SCOPED_TRACE(::testing::Message() << "roughness " << roughness << " specular " << specular << " at " << deg << " deg");
+        // Holds to 0.5 % with 5 sigma to spare, so a 0.5 % loss or gain cannot pass.
+        EXPECT_LE(std::fabs(a.mean - 1.0) + 5.0 * a.stderr_, 0.005) << "mean " << a.mean << " stderr " << a.stderr_;
+        EXPECT_NEAR(b.albedo_at(wo.z).g, 1.0f, 0.002f);  // the tables close the energy sum
+    }
 }
+
+INSTANTIATE_TEST_SUITE_P(RoughnessSpecular, BsdfFurnace,
+                         ::testing::Combine(::testing::Values(0.0f, 0.05f, 0.2f, 0.37f, 0.55f, 0.8f, 1.0f),
+                                            ::testing::Values(0.01f, 0.04f, 0.08f, 0.3f, 1.0f)));
+
+TEST(Bsdf, TableAlbedoMatchesSampledAlbedoForGreyMaterials) {
+    for (float roughness : {0.1f, 0.55f, 0.9f})
+        for (float deg : {10.0f, 70.0f, 88.0f}) {
+            const Bsdf b(vec3(0.3f), 0.04f, roughness);
+            const vec3 wo = dir_from_theta(glm::radians(deg));
+            const Albedo a = albedo_mc(b, wo, 1 << 18);
+            EXPECT_NEAR(a.mean, b.albedo_at(wo.z).g, std::max(5.0 * a.stderr_, 0.002)) << roughness << " " << deg;
+        }
+}
+
+TEST(Bsdf, EvalIsReciprocalUpTo89Degrees) {
+    int checked = 0;
+    for (float roughness : {0.02f, 0.3f, 0.6f, 1.0f})
+        for (float specular : {0.04f, 0.5f}) {
+            const Bsdf b(vec3(0.7f, 0.4f, 0.2f), specular, roughness);
+            for (int i = 0; i < 500; ++i) {
+                const SampleRng rng(3, 0, i, 0, 0);
+                auto dir = [&](uint32_t d) {
+                    const float th = glm::radians(89.0f) * std::sqrt(rng.uniform(d));
+                    const float ph = 2.0f * kPi * rng.uniform(d + 1);
+                    return vec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
+                };
+                const vec3 wo = dir(0), wi = dir(2);
+                const vec3 f = b.eval(wo, wi), r = b.eval(wi, wo);
+                for (int c = 0; c < 3; ++c) EXPECT_NEAR(f[c], r[c], 1e-5f * std::max(1.0f, f[c])) << roughness;
+                ++checked;
+            }
+        }
+    EXPECT_EQ(checked, 4000);
+}
+
+class BsdfParams : public ::testing::TestWithParam<std::tuple<float, float>> {};
 
 TEST_P(BsdfParams, PdfIntegratesToProbabilityOfValidSample) {
     const auto [roughness, theta] = GetParam();

@@ -104,21 +104,23 @@ TEST(TextureBilinear, WrapAddressing) {
     EXPECT_TRUE(std::isfinite(nan.r));
 }
 
-TEST(TextureAlpha, StraightAlphaIsPreservedThroughFiltering) {
+TEST(TextureAlpha, ColourSurvivesAlphaZeroAndChannelsFilterOnTheirOwn) {
     // Uniform colour with alpha 0.25: filtered results keep the colour exactly.
     auto t = Texture::create(make_image(4, 4, [](int, int) { return vec4(0.8f, 0.2f, 0.4f, 0.25f); }));
     expect_vec4_near(t->sample(vec2(0.4f, 0.4f)), vec4(0.8f, 0.2f, 0.4f, 0.25f), 1e-6f);
     expect_vec4_near(t->sample_lod(vec2(0.4f, 0.4f), 1.5f), vec4(0.8f, 0.2f, 0.4f, 0.25f), 1e-6f);
     EXPECT_TRUE(t->has_alpha());
-    // Half the texels transparent red, half opaque green: no red bleeds into the filtered colour.
+    // Half the texels transparent red, half opaque green: colour and alpha filter each on its own,
+    // as GL does (the material decides what alpha means), so the mean colour is the texels' mean.
     auto mixed = Texture::create(make_image(4, 4, [](int x, int y) {
         return ((x + y) & 1) ? vec4(0.0f, 1.0f, 0.0f, 1.0f) : vec4(1.0f, 0.0f, 0.0f, 0.0f);
     }));
     const vec4 coarse = mixed->sample_lod(vec2(0.5f), 2.0f);
-    expect_vec4_near(coarse, vec4(0.0f, 1.0f, 0.0f, 0.5f), 1e-6f);
-    // A fully transparent footprint returns zero (unknown colour), not NaN.
+    expect_vec4_near(coarse, vec4(0.5f, 0.5f, 0.0f, 0.5f), 1e-6f);
+    // A texel of alpha 0 keeps its colour (team skins are alpha 0 on most texels and drawn opaque).
     const vec4 clear = mixed->sample(vec2(0.5f / 4, 0.5f / 4));
-    expect_vec4_near(clear, vec4(0.0f), 0.0f);
+    expect_vec4_near(clear, vec4(1.0f, 0.0f, 0.0f, 0.0f), 0.0f);
+    EXPECT_NEAR(mixed->average().r, 0.5f, 1e-6f);
     EXPECT_FALSE(Texture::create(checker(2, 2))->has_alpha());
 }
 

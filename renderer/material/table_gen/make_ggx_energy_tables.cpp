@@ -1,0 +1,130 @@
+// renderer/material/table_gen/make_ggx_energy_tables.cpp — build-time generator of the GGX energy
+// tables that renderer/material/ggx_energy.cpp compiles in (docs/material.md, "Energy tables").
+//
+// For every (mu_o, roughness) grid node it integrates, by a deterministic 96 x 96 midpoint rule in
+// the visible-normal (VNDF) sample space, the directional albedo of single-scatter GGX with F = 1
+// (E1) and the Schlick weight (1 - wo.h)^5 (E5). With VNDF sampling the estimator of E1 is G1(wi),
+// so the integrand is smooth except where wi drops below the horizon. It then integrates each row
+// 2 * int E(mu) mu dmu of the interpolant, piecewise linear in x = sqrt(mu) (exactly: 3-point
+// Gauss–Legendre per segment, exact for the quartic E(x) 2x^3), so the diffuse normalisation at run
+// time matches the interpolated table, not the true curve. Per row it also writes the CDF over the
+// x segments of (1 - E1(x)) 4 x^3, the proxy density by which the multiple-scattering lobe is sampled.
+// Usage: make_ggx_energy_tables OUT.inc
+#include <cmath>
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "renderer/core/sampling.h"
+#include "renderer/material/ggx_energy_grid.h"
+
+namespace {
+
+using md3r::vec2;
+using md3r::vec3;
+
+struct Cell {
+    double e1 = 0.0, e5 = 0.0;
+};
+
+Cell integrate(float mu, float alpha) {
+    constexpr int kN = 96;
+    const vec3 wo(std::sqrt(std::max(0.0f, 1.0f - mu * mu)), 0.0f, mu);
+    Cell c;
+    for (int i = 0; i < kN; ++i)
+        for (int j = 0; j < kN; ++j) {
+            const vec2 u((static_cast<float>(i) + 0.5f) / kN, (static_cast<float>(j) + 0.5f) / kN);
+            const vec3 h = md3r::sample_ggx_vndf(wo, alpha, u);
+            const vec3 wi = glm::reflect(-wo, h);
+            if (wi.z <= 0.0f) continue;
+            const double g = md3r::ggx_g1(wi, alpha);
+            const double m = 1.0 - std::fmax(0.0, glm::dot(wo, h));
+            c.e1 += g;
+            c.e5 += g * m * m * m * m * m;
+        }
+    c.e1 /= kN * kN;
+    c.e5 /= kN * kN;
+    return c;
+}
+
+const double kGx[3] = {-0.7745966692414834, 0.0, 0.7745966692414834}, kGw[3] = {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
+
+// int_a^b g(E(x)) 4 x^3 dx over segment i for E linear in x between the nodes (exact: quartic).
+template <class G>
+double segment_integral(const std::vector<double>& e, int i, G g) {
+    const int n = static_cast<int>(e.size());
+    const double a = static_cast<double>(i) / (n - 1), b = static_cast<double>(i + 1) / (n - 1);
+    double sum = 0.0;
+    for (int k = 0; k < 3; ++k) {
+        const double x = 0.5 * (a + b) + 0.5 * (b - a) * kGx[k];
+        const double ex = e[i] + (e[i + 1] - e[i]) * (x - a) / (b - a);
+        sum += 0.5 * (b - a) * kGw[k] * g(ex) * 4.0 * x * x * x;
+    }
+    return sum;
+}
+
+// 2 * int_0^1 E mu dmu = int_0^1 E(x) 4 x^3 dx.
+double row_average(const std::vector<double>& e) {
+    double sum = 0.0;
+    for (int i = 0; i + 1 < static_cast<int>(e.size()); ++i) sum += segment_integral(e, i, [](double v) { return v; });
+    return sum;
+}
+
+// CDF at the column nodes of (1 - E1(x)) 4 x^3 (uniform when E1 = 1 everywhere).
+std::vector<double> ms_cdf(const std::vector<double>& e1) {
+    const int n = static_cast<int>(e1.size());
+    std::vector<double> c(n, 0.0);
+    for (int i = 0; i + 1 < n; ++i)
+        c[i + 1] = c[i] + std::max(0.0, segment_integral(e1, i, [](double v) { return 1.0 - v; }));
+    for (int i = 0; i < n; ++i) c[i] = c[n - 1] > 1e-12 ? c[i] / c[n - 1] : static_cast<double>(i) / (n - 1);
+    c[n - 1] = 1.0;
+    return c;
+}
+
+void write_table(FILE* f, const char* name, const std::vector<double>& v) {
+    std::fprintf(f, "constexpr float %s[%zu] = {\n", name, v.size());
+    for (size_t i = 0; i < v.size(); ++i) std::fprintf(f, "%.8ef,%s", v[i], (i % 6 == 5) ? "\n" : " ");
+    std::fprintf(f, "};\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    using namespace md3r::ggx_grid;
+    if (argc != 2) {
+        std::fprintf(stderr, "usage: make_ggx_energy_tables OUT.inc\n");
+        return 2;
+    }
+    std::vector<double> e1(kMu * kRough), e5(kMu * kRough), e1_avg(kRough), e5_avg(kRough), cdf(kMu * kRough);
+    for (int r = 0; r < kRough; ++r) {
+        const float alpha = alpha_of_row(r);
+        std::vector<double> row1(kMu), row5(kMu);
+        for (int m = 0; m < kMu; ++m) {
+            const Cell c = integrate(mu_of_column(m), alpha);
+            row1[m] = e1[r * kMu + m] = c.e1;
+            row5[m] = e5[r * kMu + m] = c.e5;
+        }
+        e1_avg[r] = row_average(row1);
+        e5_avg[r] = row_average(row5);
+        const std::vector<double> c = ms_cdf(row1);
+        std::copy(c.begin(), c.end(), cdf.begin() + r * kMu);
+    }
+    const std::string tmp = std::string(argv[1]) + ".tmp";
+    FILE* f = std::fopen(tmp.c_str(), "w");
+    if (!f) {
+        std::perror(tmp.c_str());
+        return 1;
+    }
+    std::fprintf(f, "// Generated by make_ggx_energy_tables (renderer/material/table_gen). Do not edit.\n");
+    write_table(f, "kE1", e1);
+    write_table(f, "kE5", e5);
+    write_table(f, "kE1Avg", e1_avg);
+    write_table(f, "kE5Avg", e5_avg);
+    write_table(f, "kMsCdf", cdf);
+    if (std::fclose(f) != 0 || std::rename(tmp.c_str(), argv[1]) != 0) {
+        std::perror(argv[1]);
+        return 1;
+    }
+    return 0;
+}
