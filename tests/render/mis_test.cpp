@@ -3,7 +3,8 @@
 //
 // Mode agreement is tested pixel by pixel: d_i = A_i - B_i has zero expectation when both are
 // unbiased, so |mean(d)| < 5 * stderr(d). The analytic check uses the sphere's exact irradiance
-// E = pi L (r/d)^2 cos(theta) evaluated at each pixel centre's ground point.
+// E = pi L (r/d)^2 cos(theta) evaluated at each pixel centre's ground point, and per pixel (over
+// independent renders, against the irradiance averaged over the pixel's footprint).
 #include <gtest/gtest.h>
 
 #include "renderer/light/area_lights.h"
@@ -34,8 +35,16 @@ struct SphereLightScene {
         s.seed = 100 + static_cast<int>(mode);
         return ts.render(s);
     }
-    double analytic(int x, int y) const {
-        const CameraRay cr = ts.scene.camera.generate_ray(vec2(x + 0.5f, y + 0.5f), vec2(0.5f), 0.5f);
+    double analytic(int x, int y) const { return analytic_at(x + 0.5f, y + 0.5f); }
+    // Mean over a 6 x 6 grid inside the pixel (the box filter's footprint).
+    double analytic_pixel(int x, int y) const {
+        double sum = 0.0;
+        for (int i = 0; i < 6; ++i)
+            for (int j = 0; j < 6; ++j) sum += analytic_at(x + (i + 0.5f) / 6, y + (j + 0.5f) / 6);
+        return sum / 36.0;
+    }
+    double analytic_at(float fx, float fy) const {
+        const CameraRay cr = ts.scene.camera.generate_ray(vec2(fx, fy), vec2(0.5f), 0.5f);
         const float t = -cr.ray.origin.y / cr.ray.dir.y;
         const vec3 p = cr.ray.origin + t * cr.ray.dir;
         const vec3 d = center - p;
@@ -80,6 +89,44 @@ TEST(Mis, BsdfLightAndMisSamplingAgreeWithinNoise) {
     }
     // MIS must not be noisier than the worse single strategy (same spp).
     EXPECT_LE(region_stats(mis, "R", 0, 0, 16, 16).stderr_, 1.25 * region_stats(light, "R", 0, 0, 16, 16).stderr_ + 1e-6);
+}
+
+// Each pixel of the MIS render against its own analytic value: mean and standard error over 32
+// independent renders (seeds), |mean - analytic| < 5 stderr per pixel; and the relative bias
+// averaged over the pixels below 0.3 % (its own standard error is ~0.05 %), so a 0.5 % bias fails.
+TEST(Mis, EveryPixelMatchesTheAnalyticIrradiance) {
+    SphereLightScene sc;
+    sc.ts.scene.camera.width = 16;
+    sc.ts.scene.camera.height = 16;
+    constexpr int kRuns = 32;  // enough that the per-pixel stderr estimate itself is reliable
+    std::vector<std::vector<float>> runs;
+    for (int k = 0; k < kRuns; ++k) {
+        RenderSettings s = box_settings(16, 16, 128);
+        s.max_depth = 1;
+        s.seed = 1000 + k;
+        runs.push_back(channel(sc.ts.render(s), "R"));
+    }
+    double rel_sum = 0.0;
+    int bad = 0;
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 16; ++x) {
+            const size_t i = static_cast<size_t>(y) * 16 + x;
+            double m = 0.0, m2 = 0.0;
+            for (const auto& r : runs) {
+                m += r[i];
+                m2 += double(r[i]) * r[i];
+            }
+            m /= kRuns;
+            const double se = std::sqrt(std::max(0.0, m2 / kRuns - m * m) / (kRuns - 1));
+            const double a = sc.analytic_pixel(x, y);
+            if (std::fabs(m - a) > 5.0 * se + 1e-4 * a) {
+                ++bad;
+                ADD_FAILURE() << "pixel " << x << "," << y << ": " << m << " +- " << se << " vs analytic " << a;
+            }
+            rel_sum += m / a - 1.0;
+        }
+    EXPECT_EQ(bad, 0);
+    EXPECT_NEAR(rel_sum / 256.0, 0.0, 0.003);
 }
 
 TEST(Mis, DeltaSunIsLitInEveryMode) {
