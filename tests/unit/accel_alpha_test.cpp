@@ -1,4 +1,5 @@
-// tests/unit/accel_alpha_test.cpp — alpha cut-outs through Embree filters (camera and shadow rays).
+// tests/unit/accel_alpha_test.cpp — the visibility filters (renderer/accel/ray_filter.h): alpha
+// cut-outs, back faces of one-sided meshes and shadowless meshes, for closest-hit and shadow queries.
 #include <gtest/gtest.h>
 
 #include "tests/unit/accel_test_meshes.h"
@@ -52,6 +53,33 @@ TEST(AccelAlpha, CheckerCutoutLetsHalfTheCameraAndShadowRaysThrough) {
     EXPECT_EQ(expected_back, g * g / 2);
     EXPECT_EQ(back_hits, expected_back);
     EXPECT_EQ(unoccluded, expected_back);
+}
+
+// One-sided meshes exist only on their front for every query; two-sided ones on both sides; a mesh
+// that casts no shadow is hit by closest-hit queries but never occludes.
+TEST(AccelVisibility, BackFacesOfOneSidedMeshesAreInvisibleToEveryQuery) {
+    TriangleMesh one = test::quad_mesh(-1, -1, 1, 1, -1);  // faces +z
+    one.visibility.one_sided = true;
+    TriangleMesh two = test::quad_mesh(2, -1, 4, 1, -1);
+    TriangleMesh glow = test::quad_mesh(5, -1, 7, 1, -1);
+    glow.visibility.occludes = false;
+    auto accel = test::make_accel();
+    const uint32_t a = accel->add_dynamic_mesh(one), b = accel->add_dynamic_mesh(two), c = accel->add_dynamic_mesh(glow);
+    ASSERT_TRUE(accel->commit_frame().ok());
+    for (float x : {0.0f, 3.0f, 6.0f}) {
+        Ray down = test::down_ray(x, 0.0f);  // meets the fronts
+        Ray up = test::down_ray(x, 0.0f, -2.0f);
+        up.dir = vec3(0, 0, 1);  // meets the backs
+        up.tmax = down.tmax = 10.0f;
+        Hit h;
+        SCOPED_TRACE(x);
+        const uint32_t expect = x == 0.0f ? a : x == 3.0f ? b : c;
+        ASSERT_TRUE(accel->intersect(down, h));
+        EXPECT_EQ(h.mesh, expect);
+        EXPECT_EQ(accel->occluded(down), x != 6.0f);
+        EXPECT_EQ(accel->intersect(up, h), x != 0.0f);
+        EXPECT_EQ(accel->occluded(up), x == 3.0f);
+    }
 }
 
 TEST(AccelAlpha, InvertedFunctionCutsTheComplement) {

@@ -115,7 +115,9 @@ TEST_F(SurfaceMaterialTest, AdditiveAndTranslucentBases) {
     auto g = resolve("models/p/glow.tga");
     EXPECT_EQ(g.kind, Kind::Additive);
     EXPECT_TRUE(g.unlit);  // no rgbGen: identityLighting
+    EXPECT_FALSE(g.additive_alpha);  // GL_ONE GL_ONE: alpha plays no part
     EXPECT_EQ(resolve("models/p/alphaglow").kind, Kind::Additive);
+    EXPECT_TRUE(resolve("models/p/alphaglow").additive_alpha);  // GL_SRC_ALPHA GL_ONE
     auto t = resolve("models/p/trans");
     EXPECT_EQ(t.kind, Kind::Translucent);
     EXPECT_TRUE(t.two_sided);
