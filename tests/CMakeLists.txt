@@ -73,3 +73,6 @@ endif()
 # docs/limits.md must name only tests that exist.
 add_test(NAME docs.limits_tests_exist COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/limits_tests_exist.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.limits_tests_exist PROPERTIES LABELS docs TIMEOUT 60)
+# docs/material.md must name only tests that exist.
+add_test(NAME docs.material_tests_exist COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/material_tests_exist.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.material_tests_exist PROPERTIES LABELS docs TIMEOUT 60)
