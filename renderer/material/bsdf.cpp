@@ -70,7 +70,11 @@ vec3 Bsdf::albedo_at(float mu) const {
 
 vec3 Bsdf::eval(const vec3& wo, const vec3& wi) const {
     if (wo.z <= 0.0f || wi.z <= 0.0f) return vec3(0.0f);
-    const Energy eo = energy(wo.z), ei = energy(wi.z);
+    return eval(energy(wo.z), wo, wi);
+}
+
+vec3 Bsdf::eval(const Energy& eo, const vec3& wo, const vec3& wi) const {
+    const Energy ei = energy(wi.z);
     vec3 f = diffuse_ * (diffuse_norm_ * eo.diffuse * ei.diffuse);
     if (specular_on()) {
         const vec3 h = glm::normalize(wo + wi);
@@ -83,7 +87,10 @@ vec3 Bsdf::eval(const vec3& wo, const vec3& wi) const {
 
 float Bsdf::pdf(const vec3& wo, const vec3& wi) const {
     if (wo.z <= 0.0f || wi.z <= 0.0f) return 0.0f;
-    const Lobes l = lobes(energy(wo.z));
+    return pdf(lobes(energy(wo.z)), wo, wi);
+}
+
+float Bsdf::pdf(const Lobes& l, const vec3& wo, const vec3& wi) const {
     float p = l.diffuse * cosine_hemisphere_pdf(wi.z);
     if (l.ms > 0.0f) p += l.ms * ggx_ms_pdf_mu(roughness_, wi.z) * (0.5f * kInvPi);
     if (l.single > 0.0f) {
@@ -97,7 +104,8 @@ float Bsdf::pdf(const vec3& wo, const vec3& wi) const {
 BsdfSample Bsdf::sample(const vec3& wo, const vec3& u) const {
     BsdfSample s;
     if (wo.z <= 0.0f) return s;
-    const Lobes l = lobes(energy(wo.z));
+    const Energy eo = energy(wo.z);
+    const Lobes l = lobes(eo);
     if (u.x < l.single) {
         const vec3 h = sample_ggx_vndf(wo, alpha_, vec2(u.y, u.z));
         s.wi = glm::reflect(-wo, h);
@@ -112,9 +120,9 @@ BsdfSample Bsdf::sample(const vec3& wo, const vec3& u) const {
         return s;  // reflects nothing
     }
     if (s.wi.z <= 0.0f) return s;
-    s.pdf = pdf(wo, s.wi);
+    s.pdf = pdf(l, wo, s.wi);
     if (!(s.pdf > 0.0f)) return s;
-    s.weight = eval(wo, s.wi) * (s.wi.z / s.pdf);
+    s.weight = eval(eo, wo, s.wi) * (s.wi.z / s.pdf);
     s.ok = true;
     return s;
 }

@@ -59,6 +59,9 @@ private:
         float single = 0.0f, ms = 0.0f, diffuse = 0.0f;
     };
     Lobes lobes(const Energy& eo) const;
+    // eval / pdf with the wo-dependent terms already looked up (both directions above the surface).
+    vec3 eval(const Energy& eo, const vec3& wo, const vec3& wi) const;
+    float pdf(const Lobes& l, const vec3& wo, const vec3& wi) const;
 };
 
 }  // namespace md3r

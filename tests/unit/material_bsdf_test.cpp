@@ -100,7 +100,7 @@ TEST(Bsdf, TableAlbedoMatchesSampledAlbedoForGreyMaterials) {
         for (float deg : {10.0f, 70.0f, 88.0f}) {
             const Bsdf b(vec3(0.3f), 0.04f, roughness);
             const vec3 wo = dir_from_theta(glm::radians(deg));
-            const Albedo a = albedo_mc(b, wo, 1 << 18);
+            const Albedo a = albedo_mc(b, wo, 1 << 19);
             EXPECT_NEAR(a.mean, b.albedo_at(wo.z).g, std::max(5.0 * a.stderr_, 0.002)) << roughness << " " << deg;
         }
 }
