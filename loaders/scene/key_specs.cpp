@@ -18,6 +18,7 @@ const std::vector<KeySpec>& scene_key_specs() {
         {"render.threads", "int", "0", "worker threads, 0 = all hardware threads (0..1024)"},
         {"render.filter", "string", "\"gaussian\"", "pixel filter: box, gaussian, blackman-harris"},
         {"render.filter_radius", "float", "1.5", "filter radius in pixels (> 0 and <= 8)"},
+        {"render.sampler", "string", "\"sobol\"", "sobol (Owen-scrambled, low discrepancy) or independent"},
         {"render.bvh_update", "string", "\"auto\"", "per-frame BVH policy: auto, refit, rebuild"},
         {"render.transparent_film", "bool", "false", "background alpha 0 instead of the environment"},
         {"render.normal_decode", "string", "\"seed\"", "MD3 normal decoding: seed, engine, 256"},

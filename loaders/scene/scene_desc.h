@@ -24,6 +24,7 @@ struct SceneName {
 };
 
 enum class SceneFilter { Box, Gaussian, BlackmanHarris };
+enum class SceneSampler { Sobol, Independent };
 enum class SceneBvhUpdate { Auto, Refit, Rebuild };
 enum class SceneNormalDecode { Seed, Engine, Div256 };  // "seed" | "engine" | "256"
 
@@ -37,6 +38,7 @@ struct SceneRender {
     int threads = 0;  // 0 = all hardware threads
     SceneFilter filter = SceneFilter::Gaussian;
     float filter_radius = 1.5f;  // pixels
+    SceneSampler sampler = SceneSampler::Sobol;
     SceneBvhUpdate bvh_update = SceneBvhUpdate::Auto;
     bool transparent_film = false;
     SceneNormalDecode normal_decode = SceneNormalDecode::Seed;

@@ -331,6 +331,7 @@ std::unique_ptr<Shot> build_shot(const SceneDesc& desc, std::vector<Error>& erro
                : desc.render.filter == SceneFilter::Gaussian ? FilterKind::Gaussian
                                                              : FilterKind::BlackmanHarris;
     s.filter_radius = desc.render.filter_radius;
+    s.sampler = desc.render.sampler == SceneSampler::Independent ? SamplerKind::Independent : SamplerKind::Sobol;
     if (!errors.empty()) return shot;
     BvhPolicy policy = desc.render.bvh_update == SceneBvhUpdate::Refit     ? BvhPolicy::Refit
                        : desc.render.bvh_update == SceneBvhUpdate::Rebuild ? BvhPolicy::Rebuild

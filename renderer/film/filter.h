@@ -1,9 +1,16 @@
 // renderer/film/filter.h — separable pixel reconstruction filters.
 //
-// Each pixel averages its own samples, drawn uniformly over [-radius, radius]^2 around its centre
-// and weighted by the filter (sum w·L / sum w). No sample is shared between pixels, so tiles are
-// independent and the result does not depend on the tiling.
+// Each pixel averages its own samples (sum w·L / sum w). No sample is shared between pixels, so tiles
+// are independent and the result does not depend on the tiling. Sample offsets are drawn from the
+// filter itself (filter importance sampling, FilterSampler): each axis from a 256-bin piecewise-
+// constant fit of the 1D filter, with weight f(x) / pdf(x), which is within a few per cent of
+// constant, so a wide filter costs almost no extra noise (uniform offsets weighted by the filter
+// had 2.9x the variance of a box for the default Gaussian).
 #pragma once
+
+#include <array>
+
+#include "loaders/base/math.h"
 
 namespace md3r {
 
@@ -15,6 +22,26 @@ struct PixelFilter {
 
     // 1D weight at offset x (pixels); the 2D weight is eval(x) * eval(y).
     float eval(float x) const;
+};
+
+// Draws 2D sample offsets distributed like the (separable) filter.
+class FilterSampler {
+public:
+    explicit FilterSampler(const PixelFilter& filter);
+    struct Offset {
+        vec2 offset{0.0f};   // pixels from the pixel centre
+        float weight = 1.0f; // f(x) f(y) / pdf(x, y), normalised to 1 where the fit is exact
+    };
+    // u: two uniforms in [0, 1).
+    Offset sample(vec2 u) const;
+
+private:
+    static constexpr int kBins = 256;
+    PixelFilter filter_;
+    std::array<float, kBins + 1> cdf_{};   // cumulative bin masses, cdf_[kBins] = 1
+    std::array<float, kBins> pdf_{};       // density of each bin per unit offset
+    float inv_norm_ = 1.0f;                // 1 / (int f dx)^2
+    float sample_1d(float u, float& pdf) const;
 };
 
 }  // namespace md3r

@@ -19,7 +19,9 @@ namespace {
 constexpr int kMaxPassThrough = 64;
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
-// Dimensions per path vertex: 8 + 16 * depth + {0: light pick, 1-2: light, 3-5: bsdf, 6: RR}.
+// Dimensions per path vertex: 8 + 16 * depth + {0: light pick, 2-3: light position, 4-5: BSDF
+// direction, 6: BSDF lobe, 7: Russian roulette}. 2D decisions sit on even dimensions, which the
+// Sobol sampler stratifies jointly (renderer/core/path_sampler.h).
 uint32_t dim_base(int depth) { return 8u + 16u * static_cast<uint32_t>(depth); }
 // Per-light NEE samples (when every light is sampled) get their own range: 2 dims per light.
 uint32_t dim_light(int depth, int light) { return 0x20000000u + 64u * static_cast<uint32_t>(depth) + 2u * static_cast<uint32_t>(light); }
@@ -48,7 +50,7 @@ struct SurfaceResult {
 };
 
 // Closest surface the ray "sees" in (tmin, tmax), skipping surfaces that let it through.
-SurfaceResult find_surface(const TraceContext& ctx, Ray ray, int depth, const SampleRng& rng,
+SurfaceResult find_surface(const TraceContext& ctx, Ray ray, int depth, const PathSampler& rng,
                            const CameraRay* cr, uint64_t& rays) {
     SurfaceResult r;
     const Accel& accel = *ctx.scene->accel;
@@ -154,7 +156,7 @@ struct DirectSample {
 };
 
 DirectSample sample_direct(const TraceContext& ctx, const LightSelector& selector, const SurfaceHit& sh, int depth,
-                           int k, const SampleRng& rng, float time, uint64_t& rays, bool delta_only = false) {
+                           int k, const PathSampler& rng, float time, uint64_t& rays, bool delta_only = false) {
     DirectSample d;
     const LightList& lights = ctx.scene->lights;
     const uint32_t db = dim_base(depth);
@@ -163,7 +165,7 @@ DirectSample sample_direct(const TraceContext& ctx, const LightSelector& selecto
     if (li < 0) return d;
     d.light = lights[li].get();
     if (delta_only && !d.light->delta()) return d;
-    const uint32_t dl = selector.sample_all() ? dim_light(depth, k) : db + 1;
+    const uint32_t dl = selector.sample_all() ? dim_light(depth, k) : db + 2;
     d.ls = d.light->sample(sh.p, rng.uniform2(dl));
     if (!(d.ls.pdf > 0.0f) || glm::dot(d.ls.wi, sh.ng) <= 0.0f) return d;
     d.T = transmittance(ctx, offset_ray_origin(sh.p, sh.ng), d.ls.wi, d.ls.dist, time, li, rays);
@@ -196,7 +198,7 @@ void record_first_hit(const RenderScene& scene, const SurfaceHit& sh, const vec3
 
 // Shadow catcher at the primary hit: direct light (luminance) with and without occluders; the film
 // turns their ratio into alpha.
-void shade_catcher(const TraceContext& ctx, const LightSelector& selector, const SurfaceHit& sh, const SampleRng& rng,
+void shade_catcher(const TraceContext& ctx, const LightSelector& selector, const SurfaceHit& sh, const PathSampler& rng,
                    float time, uint64_t& rays, FilmSample& out) {
     out.catcher = true;
     const int n = nee_count(selector, ctx.scene->lights);
@@ -213,7 +215,7 @@ void shade_catcher(const TraceContext& ctx, const LightSelector& selector, const
 
 // Next-event estimation at a path vertex (every light when there are few, else one picked).
 vec3 estimate_direct(const TraceContext& ctx, const LightSelector& selector, const SurfaceHit& sh, const Frame& frame,
-                     const Bsdf& bsdf, const vec3& wo, int depth, const SampleRng& rng, float time, uint64_t& rays) {
+                     const Bsdf& bsdf, const vec3& wo, int depth, const PathSampler& rng, float time, uint64_t& rays) {
     vec3 L(0.0f);
     const Sampling mode = ctx.settings->sampling;
     const int n = nee_count(selector, ctx.scene->lights);
@@ -244,7 +246,7 @@ vec3 visible_shading_normal(const vec3& n, const vec3& ng, const vec3& wo) {
     return glm::normalize(perp * (std::sqrt(1.0f - kMinCos * kMinCos) / len) + kMinCos * wo);
 }
 
-FilmSample trace_camera_sample(const TraceContext& ctx, const CameraRay& cr, const SampleRng& rng, uint64_t& rays) {
+FilmSample trace_camera_sample(const TraceContext& ctx, const CameraRay& cr, const PathSampler& rng, uint64_t& rays) {
     const RenderScene& scene = *ctx.scene;
     const RenderSettings& set = *ctx.settings;
     const LightList& lights = scene.lights;
@@ -315,7 +317,7 @@ FilmSample trace_camera_sample(const TraceContext& ctx, const CameraRay& cr, con
         L += beta * estimate_direct(ctx, selector, sh, frame, bsdf, wo, depth, rng, time, rays);
 
         // BSDF sampling for the next segment.
-        const BsdfSample bs = bsdf.sample(wo, vec3(rng.uniform(db + 3), rng.uniform(db + 4), rng.uniform(db + 5)));
+        const BsdfSample bs = bsdf.sample(wo, vec3(rng.uniform(db + 6), rng.uniform(db + 4), rng.uniform(db + 5)));
         if (!bs.ok) break;
         const vec3 wi_world = glm::normalize(frame.to_world(bs.wi));
         if (glm::dot(wi_world, sh.ng) <= 0.0f) break;  // below the geometric surface
@@ -326,7 +328,7 @@ FilmSample trace_camera_sample(const TraceContext& ctx, const CameraRay& cr, con
 
         if (set.russian_roulette && depth + 1 >= set.rr_start_depth) {
             const float q = std::clamp(1.0f - max_component(beta), 0.0f, 0.95f);
-            if (rng.uniform(db + 6) < q) break;
+            if (rng.uniform(db + 7) < q) break;
             beta /= 1.0f - q;
         }
 

@@ -13,7 +13,7 @@
 
 #include <cstdint>
 
-#include "renderer/core/rng.h"
+#include "renderer/core/path_sampler.h"
 #include "renderer/film/film.h"
 #include "renderer/integrator/render_scene.h"
 
@@ -33,6 +33,6 @@ struct TraceContext {
 vec3 visible_shading_normal(const vec3& n, const vec3& ng, const vec3& wo);
 
 // RNG dimensions 0..4 are the film (0,1), lens (2,3) and time (4) samples of the caller.
-FilmSample trace_camera_sample(const TraceContext& ctx, const CameraRay& cr, const SampleRng& rng, uint64_t& rays);
+FilmSample trace_camera_sample(const TraceContext& ctx, const CameraRay& cr, const PathSampler& rng, uint64_t& rays);
 
 }  // namespace md3r

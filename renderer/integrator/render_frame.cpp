@@ -69,7 +69,7 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
     ctx.transparent_background = settings.transparent_film || any_shadow_catcher(local);
     ctx.diff_scale = std::max(0.125f, 1.0f / std::sqrt(static_cast<float>(settings.spp)));
 
-    const PixelFilter filter{settings.filter, settings.filter_radius};
+    const FilterSampler filter(PixelFilter{settings.filter, settings.filter_radius});  // importance-sampled offsets
     Film film(settings.width, settings.height);
     const std::vector<Tile> tiles = make_tiles(settings.width, settings.height, settings.tile_size);
     std::vector<uint64_t> tile_rays(tiles.size(), 0), tile_rejected(tiles.size(), 0);
@@ -86,14 +86,19 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
         const float spp_f = static_cast<float>(settings.spp);
         for (int y = tile.y0; y < tile.y1; ++y)
             for (int x = tile.x0; x < tile.x1; ++x) {
-                // Per-pixel shift of the stratified time samples (Cranley–Patterson rotation).
+                // Independent sampler: time stratified over the pixel's samples with a per-pixel
+                // Cranley–Patterson shift (the Sobol sampler's dimension 4 is stratified already).
                 const float shift = SampleRng(settings.seed, settings.frame, x, y, -1).uniform(4);
                 for (int s = 0; s < settings.spp; ++s) {
-                    const SampleRng rng(settings.seed, settings.frame, x, y, s);
-                    const vec2 off = (rng.uniform2(0) * 2.0f - vec2(1.0f)) * settings.filter_radius;
-                    const float w = filter.eval(off.x) * filter.eval(off.y);
-                    float t = (static_cast<float>(s) + rng.uniform(4)) / spp_f + shift;
-                    t -= std::floor(t);
+                    const PathSampler rng(settings.sampler, settings.seed, settings.frame, x, y, s);
+                    const FilterSampler::Offset fo = filter.sample(rng.uniform2(0));
+                    const vec2 off = fo.offset;
+                    const float w = fo.weight;
+                    float t = rng.uniform(4);
+                    if (settings.sampler == SamplerKind::Independent) {
+                        t = (static_cast<float>(s) + t) / spp_f + shift;
+                        t -= std::floor(t);
+                    }
                     t = std::clamp(t, 0.0f, 0.99999994f);
                     const vec2 film_pos(static_cast<float>(x) + 0.5f + off.x, static_cast<float>(y) + 0.5f + off.y);
                     const CameraRay cr = local.camera.generate_ray(film_pos, rng.uniform2(2), t);

@@ -11,6 +11,7 @@
 
 #include "renderer/accel/accel.h"
 #include "renderer/camera/camera.h"
+#include "renderer/core/path_sampler.h"
 #include "renderer/film/filter.h"
 #include "renderer/light/light.h"
 #include "renderer/material/material.h"
@@ -34,6 +35,7 @@ struct RenderSettings {
     int tile_size = 16;
     int threads = 0;              // 0 = all cores (tbb::task_arena)
     Sampling sampling = Sampling::Mis;
+    SamplerKind sampler = SamplerKind::Sobol;  // renderer/core/path_sampler.h
     bool russian_roulette = true;
     int rr_start_depth = 3;
 };

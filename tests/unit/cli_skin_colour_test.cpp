@@ -29,8 +29,9 @@ void check_surface(const Material& mat, const ImageRGBA& img, const std::string&
             const vec2 st((x + 0.5f) / img.width, (y + 0.5f) / img.height);
             const float* t = img.at(x, y);
             const vec4 got = mat.base_color(st);
-            for (int k = 0; k < 3; ++k)
+            for (int k = 0; k < 3; ++k) {
                 ASSERT_NEAR(got[k], t[k] * mat.base_factor[k], 1e-5f) << what << " texel " << x << "," << y;
+            }
             if (mat.kind == Material::Opaque || mat.kind == Material::Cutout) ASSERT_EQ(got.a, 1.0f) << what;
             ++c.texels;
             c.alpha_zero_texels += t[3] == 0.0f;
