@@ -70,6 +70,11 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/farm/CMakeLists.txt)
   add_subdirectory(farm)
 endif()
 
+# scripts/setup.sh's install branch with fake apt-get/sudo/id/dpkg-query, as root and as a user.
+add_test(NAME scripts.setup COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/setup_test.sh ${PROJECT_SOURCE_DIR}
+                                    ${CMAKE_CURRENT_BINARY_DIR}/scripts/setup)
+set_tests_properties(scripts.setup PROPERTIES LABELS scripts TIMEOUT 60)
+
 # docs/limits.md must name only tests that exist.
 add_test(NAME docs.limits_tests_exist COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/limits_tests_exist.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.limits_tests_exist PROPERTIES LABELS docs TIMEOUT 60)
