@@ -1,7 +1,9 @@
 // loaders/base/error.cpp — formatting of located errors and diagnostics.
 #include "loaders/base/error.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 
 namespace md3r {
 
@@ -20,6 +22,17 @@ std::string SourceLoc::str() const {
     return s;
 }
 
+bool is_transient_errno(int e) {
+    return e == ENOSPC || e == EDQUOT || e == ESTALE || e == ETIMEDOUT || e == EAGAIN || e == EINTR;
+}
+
+Error Error::os(SourceLoc w, const std::string& what, int err) {
+    Error e(std::move(w), what + ": " + std::strerror(err));
+    e.kind = is_transient_errno(err) ? ErrorKind::Transient : ErrorKind::System;
+    e.sys_errno = err;
+    return e;
+}
+
 std::string Error::str() const {
     std::string loc = where.str();
     if (loc.empty()) return message;
@@ -28,7 +41,8 @@ std::string Error::str() const {
 
 Error& Error::context(const std::string& outer) {
     std::string m = outer;
-    message = m.append(": ").append(message);
+    message = m.append(": ").append(str());
+    where = SourceLoc{};
     return *this;
 }
 

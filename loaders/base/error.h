@@ -1,8 +1,9 @@
 // loaders/base/error.h — located errors and non-fatal diagnostics.
 //
 // Owns the one error type every loader returns: a message plus where it happened
-// (file, and either a byte offset for binary files or line:col for text files),
-// and the Diagnostics sink that collects warnings instead of printing them.
+// (file, and either a byte offset for binary files or line:col for text files) and its kind
+// (bad input, a failed OS call with its errno, or transient trouble worth retrying), and the
+// Diagnostics sink that collects warnings instead of printing them.
 #pragma once
 
 #include <cstdint>
@@ -24,17 +25,37 @@ struct SourceLoc {
     std::string str() const;
 };
 
+// What kind of failure an Error is; callers decide exit statuses and retries from this, never
+// from the message text.
+enum class ErrorKind {
+    Invalid,    // bad input or a failed operation that retrying cannot fix (the default)
+    System,     // an OS call failed with a permanent errno (EACCES, EPERM, EROFS, ENOTDIR, ENOENT ...)
+    Transient,  // worth retrying: ENOSPC, EDQUOT, ESTALE, ETIMEDOUT, EAGAIN, or marked by the caller
+};
+
+// Errnos that may clear on their own (disk full, over quota, stale NFS handle, timeouts).
+bool is_transient_errno(int err);
+
 struct Error {
     SourceLoc where;
     std::string message;
+    ErrorKind kind = ErrorKind::Invalid;
+    int sys_errno = 0;  // the errno of a failed OS call (System / Transient), 0 otherwise
 
     Error() = default;
     Error(SourceLoc w, std::string msg) : where(std::move(w)), message(std::move(msg)) {}
     explicit Error(std::string msg) : message(std::move(msg)) {}
 
+    // A failed OS call: "<what>: <strerror(err)>", kind System or Transient by errno.
+    static Error os(SourceLoc w, const std::string& what, int err);
+    bool transient() const { return kind == ErrorKind::Transient; }
+
     // "upper.md3: offset 0x1a4: surface 'u_torso': triangle 12 index 907 >= 880 vertices"
     std::string str() const;
-    // Prefix context (outer caller) to the message: "loading sarge: " + ...
+    // Prefix context (outer caller) to the message, keeping the inner location in the chain:
+    // "player 'sergei': models/players/sergei/lower.md3: offset 0x68: end offset ... outside file".
+    // The location moves into the message (where is cleared), so an outer caller can locate the
+    // whole chain again (scene.toml:33:9: character 'sergei': player 'sergei': <file>: ...).
     Error& context(const std::string& outer);
 };
 

@@ -2,12 +2,14 @@
 // One of the two files that include <tiny_gltf.h> (the library is Debian's compiled .so).
 #include "loaders/gltf/gltf_writer.h"
 
+#include <cerrno>
 #include <cstring>
 #include <exception>
 #include <fstream>
 #include <sstream>
 #include <system_error>
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <tiny_gltf.h>
@@ -166,6 +168,42 @@ tinygltf::Model build_model(const GltfScene& s) {
     return std::move(b.m);
 }
 
+// Writes bytes to "<dir>/.<name>.tmp.<pid>" (creating dir), fsyncs it and renames it over file; every
+// OS failure names the file and strerror. The temp file is removed on failure.
+Expected<void> write_bytes_atomic(const std::string& bytes, const fs::path& file) {
+    const SourceLoc loc{file.string()};
+    const fs::path dir = file.has_parent_path() ? file.parent_path() : fs::path(".");
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) return fail(Error::os(loc, "cannot create directory " + dir.string(), ec.value()));
+    const fs::path tmp = dir / ("." + file.filename().string() + ".tmp." + std::to_string(::getpid()));
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    if (fd < 0) return fail(Error::os(loc, "cannot create " + tmp.string(), errno));
+    auto discard = [&](const std::string& what, int err) -> Expected<void> {
+        ::close(fd);
+        ::unlink(tmp.c_str());
+        return fail(Error::os(loc, what + " " + tmp.string(), err));
+    };
+    for (size_t done = 0; done < bytes.size();) {
+        const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return discard("cannot write", n < 0 ? errno : EIO);
+        done += static_cast<size_t>(n);
+    }
+    if (::fsync(fd) != 0 && errno != EINVAL) return discard("cannot fsync", errno);
+    if (::close(fd) != 0) {
+        const int err = errno;
+        ::unlink(tmp.c_str());
+        return fail(Error::os(loc, "cannot close " + tmp.string(), err));
+    }
+    if (::rename(tmp.c_str(), file.c_str()) != 0) {
+        const int err = errno;
+        ::unlink(tmp.c_str());
+        return fail(Error::os(loc, "cannot rename " + tmp.string() + " into place", err));
+    }
+    return {};
+}
+
 Expected<void> write_glb_impl(const GltfScene& scene, const fs::path& file) {
     const SourceLoc loc{file.filename().string()};
     if (auto r = validate(scene, loc); !r) return r;
@@ -176,26 +214,7 @@ Expected<void> write_glb_impl(const GltfScene& scene, const fs::path& file) {
     if (!writer.WriteGltfSceneToStream(&model, glb, false, true)) return fail(loc, "tinygltf could not serialise the scene");
     const std::string bytes = glb.str();
 
-    const fs::path tmp = file.parent_path() / (file.filename().string() + ".tmp" + std::to_string(::getpid()));
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) return fail(loc, "cannot create " + tmp.string());
-        out.write(bytes.data(), std::streamsize(bytes.size()));
-        out.flush();
-        if (!out) {
-            std::error_code ec;
-            fs::remove(tmp, ec);
-            return fail(loc, "write failed for " + tmp.string());
-        }
-    }
-    std::error_code ec;
-    fs::rename(tmp, file, ec);
-    if (ec) {
-        std::error_code ignored;
-        fs::remove(tmp, ignored);
-        return fail(loc, "cannot rename " + tmp.string() + " to " + file.string() + ": " + ec.message());
-    }
-    return {};
+    return write_bytes_atomic(bytes, file);
 }
 
 }  // namespace

@@ -17,6 +17,21 @@ std::string lower_copy(std::string s) {
     return s;
 }
 
+// A weapon surface whose shader and image are both missing from the installed data (the BFG's with
+// only the 081 packages) is drawn by the engine with its default shader, not left out: default grey,
+// with a warning saying what is missing (a skin's surfaces keep the hidden rule: skins hide on purpose).
+void default_look_for_missing_texture(SurfaceMaterial& m, const std::string& surface, const std::string& value,
+                                      const std::string& vpath, Diagnostics& diags) {
+    if (m.kind != SurfaceMaterial::Kind::Hidden) return;
+    const bool missing = m.note.rfind("hidden: no script", 0) == 0 || m.note.find("' missing") != std::string::npos;
+    if (!missing) return;  // a script without any stage hides on purpose
+    m.kind = SurfaceMaterial::Kind::DefaultGrey;
+    m.note = "default grey (engine default shader): " + m.note;
+    diags.warn(SourceLoc{vpath}, "surface '" + surface + "': texture '" + value +
+                                     "' is not installed: drawn with the engine's default shader (package openarena-data has "
+                                     "every weapon's textures)");
+}
+
 // Resolve every surface of a part through its skin (players) or MD3 shader names (weapons).
 void resolve_materials(PlayerPart& part, const Skin* skin, const Vfs& vfs, const ShaderLibrary& shaders,
                        Diagnostics& diags) {
@@ -42,6 +57,7 @@ void resolve_materials(PlayerPart& part, const Skin* skin, const Vfs& vfs, const
         SurfaceMaterial m;
         if (have && !value.empty()) {
             m = resolve_surface_material(value, shaders, vfs, diags, where);
+            if (!skin) default_look_for_missing_texture(m, s.name, value, part.vpath, diags);
         } else {
             m.kind = SurfaceMaterial::Kind::DefaultGrey;
             m.note = have ? "empty skin value: default grey" : "no skin entry: default grey";
@@ -65,6 +81,18 @@ Expected<PlayerPart> load_part(const Vfs& vfs, const ShaderLibrary& shaders, con
     MD3R_TRY(Skin skin, parse_skin(text, skin_path, diags));
     resolve_materials(part, &skin, vfs, shaders, diags);
     return part;
+}
+
+// Level of detail: "models/players/x/lower.md3" -> "models/players/x/lower_1.md3" when it exists;
+// a model without that level keeps the full one (an info, like the engine's r_lodbias fallback).
+void use_lod(const Vfs& vfs, std::string& vpath, int lod, Diagnostics& diags) {
+    if (lod <= 0 || vpath.size() < 4) return;
+    const std::string lod_path = vpath.substr(0, vpath.size() - 4) + "_" + std::to_string(lod) + ".md3";
+    if (vfs.exists(lod_path)) {
+        vpath = lod_path;
+        return;
+    }
+    diags.info(SourceLoc{vpath}, "no level of detail " + std::to_string(lod) + " (" + lod_path + "); using the full model");
 }
 
 }  // namespace
@@ -92,8 +120,10 @@ Expected<PlayerModel> load_player(const Vfs& vfs, const ShaderLibrary& shaders, 
         return fail(Error("player '" + model + "': unknown team '" + o.team + "' (expected default, red or blue)"));
 
     auto files = find_player_files(vfs, model);
-    if (!files) return fail(files.error().context("player '" + model + "'"));
+    if (!files) return fail(files.error());  // already names the player
 
+    if (o.lod < 0 || o.lod > 2) return fail(Error("player '" + model + "': lod " + std::to_string(o.lod) + " (expected 0, 1 or 2)"));
+    for (std::string* part : {&files->lower, &files->upper, &files->head}) use_lod(vfs, *part, o.lod, diags);
     const char* parts[3] = {"lower", "upper", "head"};
     PlayerPart* dst[3] = {&pm.lower, &pm.upper, &pm.head};
     const std::string* paths[3] = {&files->lower, &files->upper, &files->head};

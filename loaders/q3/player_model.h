@@ -44,6 +44,8 @@ struct PlayerLoadOptions {
     std::string skin;             // overrides the skin in `model`; default "default"
     std::string team = "default"; // "default", "red", "blue"
     std::string weapon;           // "" = none, else a folder under models/weapons2 ("bfg")
+    int lod = 0;                  // 0 full detail; 1 / 2 load <part>_1.md3 / <part>_2.md3 where the
+                                  // model ships them (else the full model, with an info), like r_lodbias
     Md3Options md3;
     AnimationCfgOptions anim;
 };

@@ -67,6 +67,7 @@ const std::vector<KeySpec>& scene_key_specs() {
         {"character.scale", "float", "1", "uniform scale (> 0)"},
         {"character.head_animates", "bool", "false", "apply the head tag's animation"},
         {"character.interpolation", "string", "\"linear\"", "vertex interpolation: linear, cubic"},
+        {"character.lod", "int", "0", "level of detail: 0 full, 1 or 2 use lower_1.md3 / lower_2.md3 ..."},
         {"character.track.at", "float", "required*", "start time in seconds (or at_frame)"},
         {"character.track.at_frame", "float", "-", "start time as a frame number"},
         {"character.track.legs", "string", "-", "LEGS_* animation"},

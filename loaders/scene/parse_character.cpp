@@ -62,8 +62,11 @@ void parse_character(TableReader& r, double fps, SceneCharacter& out) {
         out.model_loc = ctx.loc(*r.table().get("model"));
         if (out.model.empty()) ctx.error(out.model_loc, "character.model is empty (expected a model name, e.g. \"sergei\")");
     }
-    if (r.get_string("skin", out.skin) && out.skin.empty())
-        ctx.error(r.key_loc("skin"), "character.skin is empty (expected a skin name, e.g. \"default\")");
+    out.skin_loc = out.model_loc;
+    if (r.get_string("skin", out.skin)) {
+        out.skin_loc = ctx.loc(*r.table().get("skin"));
+        if (out.skin.empty()) ctx.error(r.key_loc("skin"), "character.skin is empty (expected a skin name, e.g. \"default\")");
+    }
     r.get_enum("team", out.team, {{"default", std::string("default")}, {"red", std::string("red")},
                                   {"blue", std::string("blue")}});
     if (r.get_string("weapon", out.weapon)) out.weapon_loc = ctx.loc(*r.table().get("weapon"));
@@ -71,6 +74,7 @@ void parse_character(TableReader& r, double fps, SceneCharacter& out) {
     r.get_float("yaw", out.yaw_deg, between(-36000, 36000));
     r.get_float("scale", out.scale, {0.0, 1000.0, false, true});
     r.get_bool("head_animates", out.head_animates);
+    r.get_int("lod", out.lod, between(0, 2));
     r.get_enum("interpolation", out.interpolation,
                {{"linear", SceneCharInterp::Linear}, {"cubic", SceneCharInterp::Cubic}});
     if (const toml::node* n = r.take("track")) {

@@ -209,6 +209,7 @@ void parse_assets(TableReader& r, SceneAssets& out) {
             if (auto p = resolve_input_path(s, loc, r.full(key), ctx)) paths.push_back(*p);
         dst = paths;
     };
+    out.base_from_file = r.table().get("base") != nullptr;
     list("base", out.base);
     list("pk3", out.pk3);
     list("dirs", out.dirs);

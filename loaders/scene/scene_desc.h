@@ -121,6 +121,7 @@ struct SceneCamera {
 struct SceneAssets {
     SourceLoc loc;
     std::vector<std::filesystem::path> base = {"/usr/share/games/openarena/baseoa"};
+    bool base_from_file = false;  // assets.base was written in the file (else the CLI's default applies)
     std::vector<std::filesystem::path> pk3;
     std::vector<std::filesystem::path> dirs;
 };
@@ -144,9 +145,11 @@ struct SceneCharacter {
     std::string model;
     SourceLoc model_loc;
     std::string skin = "default";
+    SourceLoc skin_loc;  // of the skin key (the model key when not given)
     std::string team = "default";
     std::string weapon;  // "" = none
     SourceLoc weapon_loc;
+    int lod = 0;         // level of detail: 0 full, 1 / 2 the _1 / _2 MD3s players ship
     vec3 position{0.0f};
     float yaw_deg = 0.0f;
     float scale = 1.0f;

@@ -11,10 +11,13 @@ std::string default_base_dir() {
 }
 
 void add_asset_options(CLI::App& app, AssetOptions& o) {
-    app.add_option("--base", o.bases, "Q3/OpenArena game folder(s) (all .pk3s + loose files); default " +
-                                          default_base_dir() + " (or $MD3R_BASE)");
-    app.add_option("--pk3", o.pk3s, "extra .pk3 archive(s), above the base folders");
-    app.add_option("--dir", o.dirs, "extra loose folder(s), highest priority");
+    // One value per occurrence (repeat the option for more), so `--pk3 x.pk3 sergei` keeps the
+    // positional player instead of reading it as a second archive.
+    app.add_option("--base", o.bases, "Q3/OpenArena game folder (all .pk3s + loose files); default " +
+                                          default_base_dir() + " (or $MD3R_BASE); repeatable")
+        ->allow_extra_args(false);
+    app.add_option("--pk3", o.pk3s, "extra .pk3 archive, above the base folders; repeatable")->allow_extra_args(false);
+    app.add_option("--dir", o.dirs, "extra loose folder, highest priority; repeatable")->allow_extra_args(false);
 }
 
 Expected<Vfs> mount_assets(const AssetOptions& o) {
@@ -28,6 +31,21 @@ Expected<Vfs> mount_assets(const AssetOptions& o) {
     for (const auto& d : o.dirs)
         if (auto r = vfs.mount_dir(d); !r) return fail(r.error());
     return vfs;
+}
+
+void apply_asset_options(const AssetOptions& o, SceneAssets& a) {
+    auto absolute = [](const std::string& p) {
+        std::error_code ec;
+        return std::filesystem::absolute(p, ec);
+    };
+    if (!o.bases.empty()) {
+        a.base.clear();
+        for (const auto& b : o.bases) a.base.push_back(absolute(b));
+    } else if (!a.base_from_file) {
+        a.base = {default_base_dir()};
+    }
+    for (const auto& p : o.pk3s) a.pk3.push_back(absolute(p));
+    for (const auto& d : o.dirs) a.dirs.push_back(absolute(d));
 }
 
 }  // namespace md3r::cli

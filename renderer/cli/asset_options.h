@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "loaders/base/expected.h"
+#include "loaders/scene/scene_desc.h"
 #include "loaders/vfs/vfs.h"
 
 namespace md3r::cli {
@@ -22,5 +23,10 @@ struct AssetOptions {
 
 void add_asset_options(CLI::App& app, AssetOptions& opts);
 Expected<Vfs> mount_assets(const AssetOptions& opts);
+
+// A scene's search path under the command line: --base replaces the scene's base folders; without
+// --base and without assets.base in the file, the default ($MD3R_BASE, else the Debian install);
+// --pk3 / --dir are mounted above the scene's own (paths relative to the working directory).
+void apply_asset_options(const AssetOptions& opts, SceneAssets& assets);
 
 }  // namespace md3r::cli

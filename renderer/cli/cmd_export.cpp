@@ -23,6 +23,7 @@ struct ExportArgs {
     std::string skin;
     std::string team = "default";
     std::string weapon;
+    int lod = 0;
     std::string legs = "LEGS_IDLE";
     std::string torso = "TORSO_STAND";
     double time = 0.0;
@@ -110,6 +111,7 @@ static int run_export(const ExportArgs& a) {
     o.skin = a.skin;
     o.team = a.team;
     o.weapon = a.weapon;
+    o.lod = a.lod;
     auto pm = load_player(*vfs, shaders, o, diags);
     if (!pm) { std::cerr << "md3render export: " << pm.error().str() << "\n"; return kExitUsage; }
     auto scene = posed_player_scene(*vfs, *pm, *legs, *torso, a.time, diags);
@@ -140,6 +142,7 @@ void add_export_command(CLI::App& root, std::vector<Command>& out) {
     sub->add_option("--torso", args->torso, "torso animation (TORSO_* or BOTH_*), default TORSO_STAND");
     sub->add_option("--time", args->time, "seconds since both animations started (default 0)");
     sub->add_option("--out,-o", args->out, "output .glb path")->required();
+    sub->add_option("--lod", args->lod, "level of detail: 0 full (default), 1, 2 (the _1 / _2 MD3s)")->check(CLI::Range(0, 2));
     add_asset_options(*sub, args->assets);
     out.push_back({sub, [args] { return run_export(*args); }});
 }

@@ -23,16 +23,19 @@ int run_farm_status(const StatusArgs& a) {
     }
     auto scene = load_farm_scene(a.scene);
     if (!scene) { std::cerr << "md3render farm-status: " << scene.error().str() << "\n"; return kExitUsage; }
-    auto frames = frames_for_scene(*scene, a.frames);
-    if (!frames) { std::cerr << "md3render farm-status: " << frames.error().str() << "\n"; return kExitUsage; }
+    FrameRequest req;
+    req.spec = a.frames;
+    req.out = a.out;
+    auto plan = plan_frames(scene->desc, req);
+    if (!plan) { std::cerr << "md3render farm-status: " << plan.error().str() << "\n"; return kExitUsage; }
     FarmStatusOptions o;
     o.job_id = a.job;
-    o.frames = *frames;
-    o.output_pattern = resolve_output_pattern(*scene, a.out);
+    o.frames = plan->frames;
+    o.output_pattern = plan->exr_pattern;
     o.wait = !a.no_wait;
     o.timeout_seconds = a.timeout;
     o.release_requeued = a.release_requeued;
-    return farm_status(o, std::cout);
+    return farm_status(o, std::cout, std::cerr);
 }
 
 }  // namespace

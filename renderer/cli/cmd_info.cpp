@@ -1,6 +1,7 @@
 // renderer/cli/cmd_info.cpp — `md3render info PATH`: a readable (or --json) summary of an MD3 file
 // or a whole player: parts, frames, surfaces, counts, tags, skins and the texture each surface
 // resolves to (and from which archive), animations with effective frame ranges, and warnings.
+#include <filesystem>
 #include <iostream>
 
 #include "loaders/q3/player_model.h"
@@ -17,6 +18,7 @@ struct InfoArgs {
     std::string skin;
     std::string team = "default";
     std::string weapon;
+    int lod = 0;
     std::string normals = "seed";
     bool json = false;
     bool verbose = false;
@@ -81,7 +83,27 @@ std::string range(int first, int num) {
     return std::to_string(first) + "-" + std::to_string(first + num - 1);
 }
 
-int run_info(const InfoArgs& a) {
+// A file or folder on disk (`./mymod/models/players/x/lower.md3`, `~/q3/models/players/x`): its game
+// root (the folder above `models/`, else the file's own folder) is mounted as the top loose folder and
+// the matching virtual path returned. Anything not on disk is a virtual path and returned unchanged.
+std::string disk_path_to_vpath(const std::string& path, AssetOptions& assets) {
+    std::error_code ec;
+    if (path.empty() || !std::filesystem::exists(path, ec)) return path;
+    const std::filesystem::path abs = std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec), ec);
+    const std::string s = abs.generic_string();
+    const size_t models = s.rfind("/models/");
+    if (models != std::string::npos) {
+        assets.dirs.push_back(s.substr(0, models));
+        return s.substr(models + 1);
+    }
+    if (std::filesystem::is_directory(abs, ec)) return path;  // a folder without models/: not a player folder
+    assets.dirs.push_back(abs.parent_path().string());
+    return abs.filename().string();
+}
+
+int run_info(const InfoArgs& args) {
+    InfoArgs a = args;
+    a.path = disk_path_to_vpath(a.path, a.assets);
     auto vfs = mount_assets(a.assets);
     if (!vfs) { std::cerr << "md3render info: " << vfs.error().str() << "\n"; return kExitUsage; }
     Md3Options md3;
@@ -131,6 +153,7 @@ int run_info(const InfoArgs& a) {
     o.skin = a.skin;
     o.team = a.team;
     o.weapon = a.weapon;
+    o.lod = a.lod;
     o.md3 = md3;
     auto pm = load_player(*vfs, shaders, o, diags);
     if (!pm) {
@@ -209,6 +232,7 @@ void add_info_command(CLI::App& root, std::vector<Command>& out) {
     sub->add_option("--normals", args->normals, "normal decoding: seed (default), engine, 256");
     sub->add_flag("--json", args->json, "machine-readable output");
     sub->add_flag("-v,--verbose", args->verbose, "also list diagnostics about every shader script in the search path");
+    sub->add_option("--lod", args->lod, "level of detail: 0 full (default), 1, 2 (the _1 / _2 MD3s)")->check(CLI::Range(0, 2));
     add_asset_options(*sub, args->assets);
     out.push_back({sub, [args] { return run_info(*args); }});
 }

@@ -8,6 +8,8 @@
 #include "renderer/cli/command_registry.h"
 #include "renderer/cli/frame_writer.h"
 #include "renderer/cli/shot_state.h"
+#include "renderer/cli/warnings.h"
+#include "renderer/farm/batch_runner.h"
 #include "renderer/integrator/render_frame.h"
 
 namespace md3r::cli {
@@ -16,12 +18,14 @@ namespace {
 
 struct PreviewArgs {
     std::string player, skin, team = "default", weapon;
+    int lod = 0;
     std::string legs = "LEGS_IDLE", torso = "TORSO_STAND";
     double time = 0.0;
     int spp = 64;
     std::string res = "640x480";
     int threads = 0;
     float exposure = 0.0f;
+    bool verbose = false;
     std::string out;
     AssetOptions assets;
 };
@@ -34,6 +38,14 @@ int run_preview(const PreviewArgs& a) {
     if (!legs) { std::cerr << "md3render preview: --legs: " << legs.error().str() << "\n"; return kExitUsage; }
     auto torso = parse_channel_anim(a.torso, false);
     if (!torso) { std::cerr << "md3render preview: --torso: " << torso.error().str() << "\n"; return kExitUsage; }
+    FrameOutputs out;
+    out.exr = a.out;
+    out.preview = std::filesystem::path(a.out).replace_extension(".png");
+    out.exposure = a.exposure;
+    if (auto r = check_output_folders({out.exr, out.preview}); !r) {  // before loading and rendering
+        std::cerr << "md3render preview: " << r.error().str() << "\n";
+        return r.error().transient() ? kExitTransient : kExitRenderError;
+    }
     auto vfs = mount_assets(a.assets);
     if (!vfs) { std::cerr << "md3render preview: " << vfs.error().str() << "\n"; return kExitUsage; }
 
@@ -43,11 +55,13 @@ int run_preview(const PreviewArgs& a) {
     o.skin = a.skin;
     o.team = a.team;
     o.weapon = a.weapon;
+    o.lod = a.lod;
     auto ch = shot.add_character("player", o, 1);
     if (!ch) { std::cerr << "md3render preview: " << ch.error().str() << "\n"; return kExitUsage; }
     ShotCharacter& c = **ch;
     c.rig.legs = make_rig(c.model, {{*legs, 0.0, 1.0}}, {}, {}).legs;
     c.rig.torso = make_rig(c.model, {}, {{*torso, 0.0, 1.0}}, {}).torso;
+    print_warnings(shot.diagnostics(), std::cerr, a.verbose);  // e.g. a weapon drawn with the default shader
     shot.add_ground(SceneGround{});
     if (auto r = shot.build(BvhPolicy::Auto); !r) { std::cerr << "md3render preview: " << r.error().str() << "\n"; return kExitRenderError; }
     const double t_ms[1] = {a.time * 1000.0};
@@ -76,10 +90,6 @@ int run_preview(const PreviewArgs& a) {
     RenderStats stats;
     auto img = render_frame(scene, s, nullptr, &stats);
     if (!img) { std::cerr << "md3render preview: " << img.error().str() << "\n"; return kExitRenderError; }
-    FrameOutputs out;
-    out.exr = a.out;
-    out.preview = std::filesystem::path(a.out).replace_extension(".png");
-    out.exposure = a.exposure;
     if (auto r = write_frame_outputs(*img, out); !r) { std::cerr << "md3render preview: " << r.error().str() << "\n"; return kExitRenderError; }
     std::cout << "wrote " << out.exr.string() << " and " << out.preview.string() << ": " << w << "x" << h << ", "
               << a.spp << " spp, " << stats.seconds << " s, " << stats.mrays_per_second() << " Mrays/s" << std::endl;
@@ -103,6 +113,8 @@ void add_preview_command(CLI::App& root, std::vector<Command>& out) {
     sub->add_option("--threads", args->threads, "worker threads (0 = all)");
     sub->add_option("--exposure", args->exposure, "preview exposure in stops");
     sub->add_option("--out,-o", args->out, "output .exr (a .png preview is written beside it)")->required();
+    sub->add_option("--lod", args->lod, "level of detail: 0 full (default), 1, 2 (the _1 / _2 MD3s)")->check(CLI::Range(0, 2));
+    sub->add_flag("-v,--verbose", args->verbose, "every loader warning in full (else notes on stock model data are summarised)");
     add_asset_options(*sub, args->assets);
     out.push_back({sub, [args] { return run_preview(*args); }});
 }

@@ -7,11 +7,14 @@
 #include <sstream>
 
 #include "loaders/scene/scene_parser.h"
+#include "renderer/cli/asset_options.h"
 #include "renderer/cli/command_registry.h"
 #include "renderer/cli/frame_writer.h"
 #include "renderer/cli/scene_shot.h"
+#include "renderer/cli/warnings.h"
 #include "renderer/farm/batch_runner.h"
 #include "renderer/farm/farm_env.h"
+#include "renderer/farm/farm_paths.h"
 #include "renderer/farm/frame_pattern.h"
 #include "renderer/farm/frame_range.h"
 
@@ -22,7 +25,7 @@ namespace {
 struct RenderArgs {
     std::string scene;
     std::string frames;
-    int frame_start = INT32_MIN, frame_end = INT32_MIN, frame_step = 1;
+    int frame_start = INT32_MIN, frame_end = INT32_MIN, frame_step = 1;  // INT32_MIN: not given
     bool skip_existing = false;
     int threads = -1;
     int spp = 0;
@@ -31,6 +34,9 @@ struct RenderArgs {
     std::vector<std::string> sets;
     bool no_preview = false;
     bool check = false;
+    int lod = -1;  // -1: each character's own character.lod
+    bool verbose = false;
+    AssetOptions assets;
 };
 
 // Scene file + CLI overrides → SceneDesc, or all errors printed and exit 2.
@@ -59,40 +65,44 @@ bool load_scene(const RenderArgs& a, SceneDesc& out) {
         int w = 0, h = 0;
         if (!check(parse_resolution(a.res, w, h)) || !check(set_resolution(*scene, w, h))) return false;
     }
-    // --out is the user's own path: relative to the current directory (as for farm commands).
-    if (!a.out.empty() && !check(set_output_path(*scene, std::filesystem::absolute(a.out).string()))) return false;
+    apply_asset_options(a.assets, scene->assets);
+    if (a.lod >= 0)
+        for (auto& c : scene->characters) c.lod = a.lod;
     out = std::move(*scene);
     return true;
-}
-
-std::filesystem::path output_path(const SceneDesc& d, const std::filesystem::path& pattern, int frame) {
-    auto s = expand_frame_pattern(pattern.string(), frame);
-    std::filesystem::path p = s ? *s : pattern.string();
-    return p.is_absolute() ? p : d.scene_dir / p;
 }
 
 int run_render(const RenderArgs& a) {
     SceneDesc desc;
     if (!load_scene(a, desc)) return kExitUsage;
 
-    // Frames: --frames spec, or --frame-start/end/step clamped to the scene, or the scene's range.
-    std::vector<int> frames;
-    if (!a.frames.empty()) {
-        auto f = parse_frame_spec(a.frames);
-        if (!f) { std::cerr << "md3render render: " << f.error().str() << "\n"; return kExitUsage; }
-        frames = *f;
-    } else {
-        int s = a.frame_start == INT32_MIN ? desc.frames.start : a.frame_start;
-        int e = a.frame_end == INT32_MIN ? desc.frames.end : a.frame_end;
-        auto f = frames_from_start_end(s, e, a.frame_step, desc.frames.start, desc.frames.end);
-        if (!f) { std::cerr << "md3render render: " << f.error().str() << "\n"; return kExitUsage; }
-        frames = *f;
-    }
-    if (frames.size() > 1 && !pattern_has_frame(desc.output.path.string())) {
-        std::cerr << "md3render render: output path '" << desc.output.path.string()
-                  << "' has no frame number (#### or %04d) but " << frames.size() << " frames are requested\n";
-        return kExitUsage;
-    }
+    // Frames and outputs, resolved like submit and farm-status do (docs/farm.md).
+    FrameRequest req;
+    req.spec = a.frames;
+    if (a.frame_start != INT32_MIN) req.start = a.frame_start;
+    if (a.frame_end != INT32_MIN) req.end = a.frame_end;
+    req.step = a.frame_step;
+    req.out = a.out;
+    auto planned = plan_frames(desc, req);
+    if (!planned) { std::cerr << "md3render render: " << planned.error().str() << "\n"; return kExitUsage; }
+    const FramePlan plan = std::move(*planned);
+    if (!plan.dropped.empty())
+        std::cerr << "md3render render: frames " << format_frame_spec(plan.dropped) << " are outside the scene range "
+                  << desc.frames.start << "-" << desc.frames.end << " and are not rendered\n";
+    const std::vector<int>& frames = plan.frames;
+
+    const bool preview = desc.output.preview && !a.no_preview;
+    auto outputs_of = [&plan, preview](int frame) {
+        std::vector<std::filesystem::path> out = {plan.exr(frame)};
+        if (preview) out.push_back(plan.preview(frame));
+        return out;
+    };
+    // Unwritable output folders fail before the assets load (the batch checks each frame again).
+    if (!a.check)
+        if (auto w = check_output_folders(outputs_of(frames.front())); !w) {
+            std::cerr << "md3render render: " << w.error().str() << "\n";
+            return w.error().transient() ? kExitTransient : kExitRenderError;
+        }
 
     std::vector<Error> errors;
     auto shot = build_shot(desc, errors);
@@ -101,36 +111,32 @@ int run_render(const RenderArgs& a) {
         return kExitUsage;
     }
     shot->settings.threads = farm_thread_count(a.threads >= 0 ? a.threads : desc.render.threads);
-    for (const auto& d : shot->state->diagnostics().items())
-        if (d.severity == Severity::Warning) std::cerr << d.str() << "\n";
+    print_warnings(shot->state->diagnostics(), std::cerr, a.verbose);
     if (a.check) {
         std::cout << "scene ok: " << desc.characters.size() << " character(s), " << frames.size() << " frame(s)\n";
         return kExitOk;
     }
 
-    const bool preview = desc.output.preview && !a.no_preview;
     const bool keep_alpha = desc.render.transparent_film || desc.ground.shadow_catcher;
     BatchOptions opts;
     opts.frames = frames;
     opts.skip_existing = a.skip_existing;
-    opts.outputs_of = [&desc, preview](int frame) {
-        std::vector<std::filesystem::path> out = {output_path(desc, desc.output.path, frame)};
-        if (preview) out.push_back(output_path(desc, desc.output.preview_path, frame));
-        return out;
-    };
+    opts.outputs_of = outputs_of;
     Shot* s = shot.get();
-    FrameRenderFn render_one = [s, &desc, preview, keep_alpha](int frame, const std::atomic<bool>& cancel) -> Expected<FrameJobResult> {
+    FrameRenderProgressFn render_one = [s, &desc, &plan, preview, keep_alpha](int frame, const std::atomic<bool>& cancel,
+                                                                              const FrameProgressFn& report) -> Expected<FrameJobResult> {
         RenderProgress progress;
-        // The batch's cancel flag stops the frame between tiles.
-        progress.callback = [&](uint64_t, uint64_t) {
+        // Samples done feed the batch's progress; the batch's cancel flag stops the frame between tiles.
+        progress.callback = [&](uint64_t done, uint64_t total) {
+            report(done, total);
             if (cancel.load()) progress.cancel.store(true);
         };
         RenderStats stats;
         auto img = render_shot_frame(*s, frame, &progress, &stats);
         if (!img) return fail(img.error());
         FrameOutputs out;
-        out.exr = output_path(desc, desc.output.path, frame);
-        if (preview) out.preview = output_path(desc, desc.output.preview_path, frame);
+        out.exr = plan.exr(frame);
+        if (preview) out.preview = plan.preview(frame);
         out.exposure = desc.render.exposure;
         out.keep_alpha = keep_alpha;
         if (auto r = write_frame_outputs(*img, out); !r) return fail(r.error());
@@ -158,10 +164,14 @@ void add_render_command(CLI::App& root, std::vector<Command>& out) {
     sub->add_option("--threads", args->threads, "worker threads (default: scene, $SLURM_CPUS_PER_TASK, all)");
     sub->add_option("--spp", args->spp, "samples per pixel (overrides render.spp)");
     sub->add_option("--res", args->res, "resolution WxH (overrides render.resolution)");
-    sub->add_option("--out", args->out, "output EXR pattern (overrides output.path)");
-    sub->add_option("--set", args->sets, "override any scene key: --set render.spp=16 (repeatable)");
+    sub->add_option("--out", args->out, "output EXR pattern, relative to the current folder (overrides output.path)");
+    sub->add_option("--set", args->sets, "override any scene key: --set render.spp=16 (repeatable)")->allow_extra_args(false);
     sub->add_flag("--no-preview", args->no_preview, "do not write PNG previews");
     sub->add_flag("--check", args->check, "load and validate the scene and its assets, render nothing");
+    sub->add_option("--lod", args->lod, "level of detail of every character: 0 full, 1, 2 (overrides character.lod)")
+        ->check(CLI::Range(0, 2));
+    sub->add_flag("-v,--verbose", args->verbose, "every loader warning in full (else notes on stock model data are summarised)");
+    add_asset_options(*sub, args->assets);
     out.push_back({sub, [args] { return run_render(*args); }});
 }
 

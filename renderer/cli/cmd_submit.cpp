@@ -8,6 +8,7 @@
 #include "renderer/cli/command_registry.h"
 #include "renderer/farm/farm_paths.h"
 #include "renderer/farm/farm_status.h"
+#include "renderer/farm/frame_range.h"
 #include "renderer/farm/slurm_script.h"
 
 namespace md3r::cli {
@@ -33,14 +34,20 @@ fs::path self_exe() {
 int run_submit(const SubmitArgs& a) {
     auto scene = load_farm_scene(a.scene);
     if (!scene) { std::cerr << "md3render submit: " << scene.error().str() << "\n"; return kExitUsage; }
-    auto frames = frames_for_scene(*scene, a.frames);
-    if (!frames) { std::cerr << "md3render submit: " << frames.error().str() << "\n"; return kExitUsage; }
+    FrameRequest req;
+    req.spec = a.frames;
+    req.out = a.out;
+    auto plan = plan_frames(scene->desc, req);  // the same resolution `render` does in each task
+    if (!plan) { std::cerr << "md3render submit: " << plan.error().str() << "\n"; return kExitUsage; }
+    if (!plan->dropped.empty())
+        std::cerr << "md3render submit: frames " << format_frame_spec(plan->dropped) << " are outside the scene range "
+                  << scene->desc.frames.start << "-" << scene->desc.frames.end << " and are not submitted\n";
     std::error_code ec;
     const fs::path cwd = fs::current_path(ec);
 
     SlurmJobSpec s;
     s.scene = scene->path;
-    s.frames = *frames;
+    s.frames = plan->frames;
     s.chunk = a.chunk;
     s.partition = a.partition;
     s.max_parallel = a.max_parallel;
@@ -49,7 +56,7 @@ int run_submit(const SubmitArgs& a) {
     s.executable = a.exe.empty() ? self_exe() : fs::absolute(a.exe, ec);
     s.log_dir = a.log_dir.empty() ? cwd / "farm-logs" : fs::absolute(a.log_dir, ec);
     s.workdir = cwd;
-    if (!a.out.empty()) s.extra_args.insert(s.extra_args.end(), {"--out", resolve_output_pattern(*scene, a.out).string()});
+    if (!a.out.empty()) s.extra_args.insert(s.extra_args.end(), {"--out", plan->exr_pattern.string()});
     if (a.spp > 0) s.extra_args.insert(s.extra_args.end(), {"--spp", std::to_string(a.spp)});
     if (!a.res.empty()) s.extra_args.insert(s.extra_args.end(), {"--res", a.res});
     if (a.threads > 0) s.extra_args.insert(s.extra_args.end(), {"--threads", std::to_string(a.threads)});
@@ -73,11 +80,11 @@ int run_submit(const SubmitArgs& a) {
     FarmStatusOptions w;
     w.job_id = *id;
     w.frames = s.frames;
-    w.output_pattern = resolve_output_pattern(*scene, a.out);
+    w.output_pattern = plan->exr_pattern;
     w.wait = true;
     w.timeout_seconds = a.timeout;
     w.release_requeued = a.release_requeued;
-    return farm_status(w, std::cout);
+    return farm_status(w, std::cout, std::cerr);
 }
 
 }  // namespace
@@ -100,7 +107,8 @@ void add_submit_command(CLI::App& root, std::vector<Command>& out) {
     slurm->add_option("--spp", args->spp, "Samples per pixel passed to render");
     slurm->add_option("--res", args->res, "Resolution WxH passed to render");
     slurm->add_option("--threads", args->threads, "Threads per task passed to render");
-    slurm->add_option("--render-arg", args->render_args, "Extra argument for `md3render render` (repeatable)");
+    slurm->add_option("--render-arg", args->render_args, "Extra argument for `md3render render` (repeatable)")
+        ->allow_extra_args(false);
     slurm->add_flag("--dry-run", args->dry_run, "Print the sbatch script, submit nothing");
     slurm->add_flag("--wait", args->wait, "Wait for the array and report like farm-status");
     slurm->add_option("--timeout", args->timeout, "With --wait: give up after S seconds (0 = never)");

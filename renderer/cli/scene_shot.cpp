@@ -2,9 +2,13 @@
 #include "renderer/cli/scene_shot.h"
 
 #include <algorithm>
+#include <cctype>
 
 #include "loaders/gltf/gltf_reader.h"
 #include "loaders/image/image_reader.h"
+#include "loaders/q3/player_files.h"
+#include "loaders/q3/player_model.h"
+#include "loaders/scene/suggest.h"
 #include "renderer/light/area_lights.h"
 #include "renderer/light/environment.h"
 #include "renderer/light/sun.h"
@@ -15,6 +19,54 @@ namespace md3r::cli {
 namespace {
 
 Error located(const SourceLoc& loc, const std::string& msg) { return Error(loc, msg); }
+
+// " (did you mean 'y'?); available: a, b, c" for a name that is not among `known`.
+std::string suggestion(const std::string& name, const std::vector<std::string>& known) {
+    std::string msg;
+    if (auto s = closest_name(name, known)) msg += " (did you mean '" + *s + "'?)";
+    std::string list;
+    for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+    return msg + "; available: " + (list.empty() ? "none" : list);
+}
+
+std::string lower(std::string s) {
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return s;
+}
+
+bool contains(const std::vector<std::string>& v, const std::string& name) {
+    return std::any_of(v.begin(), v.end(), [&](const std::string& k) { return lower(k) == lower(name); });
+}
+
+// The player, skin and weapon names of a character exist, checked before loading so each error sits
+// on its own key of the scene file and suggests the closest existing name.
+bool check_character_names(const Vfs& vfs, const SceneCharacter& sc, std::vector<Error>& errors) {
+    std::string model = sc.model, skin = sc.skin;
+    if (auto slash = model.find('/'); slash != std::string::npos) {
+        if (skin == "default") skin = model.substr(slash + 1);
+        model = model.substr(0, slash);
+    }
+    const std::string who = "character '" + sc.name + "': ";
+    if (!find_player_files(vfs, model)) {
+        errors.push_back(located(sc.model_loc, who + "unknown player '" + model + "'" + suggestion(model, list_players(vfs))));
+        return false;
+    }
+    bool ok = true;
+    const auto skins = list_skins(vfs, model);
+    // "default" is optional: a model without it uses its first skin (with a warning).
+    if (skin != "default" && !contains(skins, skin)) {
+        errors.push_back(located(sc.skin_loc, who + "player '" + model + "' has no skin '" + skin + "'" + suggestion(skin, skins)));
+        ok = false;
+    }
+    if (!sc.weapon.empty()) {
+        const auto weapons = list_weapons(vfs);
+        if (!contains(weapons, sc.weapon)) {
+            errors.push_back(located(sc.weapon_loc, who + "unknown weapon '" + sc.weapon + "'" + suggestion(lower(sc.weapon), weapons)));
+            ok = false;
+        }
+    }
+    return ok;
+}
 
 // The animation timeline of one character → AnimPlay lists per channel.
 void build_timeline(const SceneCharacter& sc, ShotCharacter& c, std::vector<Error>& errors) {
@@ -231,9 +283,11 @@ std::unique_ptr<Shot> build_shot(const SceneDesc& desc, std::vector<Error>& erro
         o.skin = sc.skin == "default" ? "" : sc.skin;
         o.team = sc.team;
         o.weapon = sc.weapon;
+        o.lod = sc.lod;
         o.md3 = md3;
+        if (!check_character_names(st.vfs(), sc, errors)) continue;
         auto c = st.add_character(sc.name, o, shot->time_samples);
-        if (!c) { errors.push_back(located(sc.model_loc, c.error().message)); continue; }
+        if (!c) { errors.push_back(located(sc.model_loc, c.error().str())); continue; }  // keeps the file + offset
         (*c)->rig.placement = {sc.position, sc.yaw_deg, sc.scale};
         (*c)->rig.head_animates = sc.head_animates;
         (*c)->rig.cubic = sc.interpolation == SceneCharInterp::Cubic;

@@ -1,11 +1,13 @@
 // renderer/farm/batch_runner.cpp — the batch frame loop (see batch_runner.h for the contract).
 #include "renderer/farm/batch_runner.h"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -91,40 +93,35 @@ bool all_exist(const std::vector<fs::path>& paths) {
     return true;
 }
 
-// "" when every output folder exists (or was created) and is writable, else the reason; *err_no set.
-std::string check_output_dirs(const std::vector<fs::path>& outs, int* err_no) {
+}  // namespace
+
+Expected<void> check_output_folders(const std::vector<fs::path>& outs) {
     std::set<fs::path> dirs;
     for (const auto& p : outs) dirs.insert(p.has_parent_path() ? p.parent_path() : fs::path("."));
     for (const auto& d : dirs) {
+        const SourceLoc loc{d.string()};
         std::error_code ec;
         fs::create_directories(d, ec);
-        if (ec) {
-            *err_no = ec.value();
-            return "cannot create output directory " + d.string() + ": " + ec.message();
-        }
-        if (::access(d.c_str(), W_OK | X_OK) != 0) {
-            *err_no = errno;
-            return "output directory " + d.string() + " is not writable: " + std::strerror(errno);
+        if (ec) return fail(Error::os(loc, "cannot create output directory", ec.value()));
+        if (::access(d.c_str(), W_OK | X_OK) != 0) return fail(Error::os(loc, "output directory is not writable", errno));
+        const fs::path probe = d / (".md3render-probe." + std::to_string(::getpid()));
+        const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+        if (fd < 0 && errno != EEXIST) return fail(Error::os(loc, "output directory is not writable", errno));
+        if (fd >= 0) {
+            ::close(fd);
+            ::unlink(probe.c_str());
         }
     }
     return {};
 }
 
-}  // namespace
-
 Error transient_error(Error e) {
     if (e.message.rfind(kTransientPrefix, 0) != 0) e.message = kTransientPrefix + e.message;
+    e.kind = ErrorKind::Transient;
     return e;
 }
 
-bool is_transient_errno(int e) { return e == EACCES || e == EPERM || e == ENOSPC || e == EDQUOT || e == EROFS; }
-
-bool is_transient_error(const Error& e) {
-    if (e.message.rfind("transient:", 0) == 0) return true;
-    for (int code : {EACCES, ENOSPC, EDQUOT, EROFS})
-        if (e.message.find(std::strerror(code)) != std::string::npos) return true;
-    return false;
-}
+bool is_transient_error(const Error& e) { return e.transient(); }
 
 double peak_rss_mb() {
     struct rusage ru {};
@@ -143,7 +140,22 @@ std::string frame_stats_json(int frame, double seconds, const FrameJobResult& r,
     return o.str();
 }
 
+std::string format_eta(double seconds) {
+    if (!(seconds >= 0.0) || !std::isfinite(seconds) || seconds > 1e8) return "-";
+    const long long s = std::llround(seconds);
+    char b[32];
+    if (s >= 3600) std::snprintf(b, sizeof b, "%lld:%02lld:%02lld", s / 3600, s / 60 % 60, s % 60);
+    else std::snprintf(b, sizeof b, "%lld:%02lld", s / 60, s % 60);
+    return b;
+}
+
 int run_batch(const BatchOptions& opt, const FrameRenderFn& render) {
+    return run_batch(opt, FrameRenderProgressFn([&render](int frame, const std::atomic<bool>& cancel, const FrameProgressFn&) {
+                         return render(frame, cancel);
+                     }));
+}
+
+int run_batch(const BatchOptions& opt, const FrameRenderProgressFn& render) {
     using clock = std::chrono::steady_clock;
     std::ostream& log = opt.log ? *opt.log : std::cout;
     std::ostream& err = opt.err ? *opt.err : std::cerr;
@@ -172,23 +184,51 @@ int run_batch(const BatchOptions& opt, const FrameRenderFn& render) {
         }
     }
 
-    size_t done = 0;
+    size_t done = 0;     // frames processed (any outcome)
+    size_t written = 0;  // frames rendered or skipped
+    double frame_fraction = 0.0;
+    clock::time_point frame_start = clock::now(), last_bar = clock::time_point{};
+    double work_seconds = 0.0;  // wall time of rendered frames, for the batch ETA
+    int rendered_count = 0;
     int last_pct = -1;
+    std::string bar_label;  // "frame 12" while one is in flight
     auto clear_bar = [&] {
         if (progress_bar) log << "\r\033[K";
     };
     auto report_progress = [&] {
-        const int pct = total == 0 ? 100 : static_cast<int>(done * 100 / total);
+        const double work = static_cast<double>(written) + frame_fraction;
+        const int pct = total == 0 ? 100 : static_cast<int>(work * 100.0 / static_cast<double>(total));
         if (progress_lines && pct != last_pct) {
             log << "Progress: " << pct << "%" << std::endl;
             log << "ALF_PROGRESS " << pct << "%" << std::endl;
         }
         if (progress_bar) {
-            const int width = 30, fill = pct * width / 100;
+            const double in_frame = std::chrono::duration<double>(clock::now() - frame_start).count();
+            // Seconds per frame: finished frames, else the frame in flight extrapolated.
+            const double per_frame = rendered_count > 0              ? work_seconds / rendered_count
+                                     : frame_fraction > 0.01 ? in_frame / frame_fraction
+                                                               : -1.0;
+            const double frame_eta = frame_fraction > 0.01 ? in_frame / frame_fraction * (1.0 - frame_fraction) : -1.0;
+            const double left = static_cast<double>(total - done) - frame_fraction;
+            const double batch_eta = per_frame >= 0 ? per_frame * left : -1.0;
+            const int width = 30, fill = std::clamp(pct, 0, 100) * width / 100;
             log << "\r[" << std::string(fill, '=') << std::string(width - fill, ' ') << "] " << done << "/" << total << " frames "
-                << pct << "%" << std::flush;
+                << pct << "%";
+            if (!bar_label.empty())
+                log << " | " << bar_label << " " << static_cast<int>(frame_fraction * 100.0) << "% ETA " << format_eta(frame_eta);
+            log << " | batch ETA " << format_eta(batch_eta) << "\033[K" << std::flush;
         }
         last_pct = pct;
+    };
+    // Inside a frame: redraw the bar at most 10 times a second, print log lines per whole percent.
+    FrameProgressFn on_frame_progress = [&](uint64_t d, uint64_t t) {
+        frame_fraction = t == 0 ? 0.0 : std::clamp(static_cast<double>(d) / static_cast<double>(t), 0.0, 1.0);
+        const auto now = clock::now();
+        const int pct = total == 0 ? 100 : static_cast<int>((static_cast<double>(written) + frame_fraction) * 100.0 / total);
+        if ((progress_bar && now - last_bar > std::chrono::milliseconds(100)) || (progress_lines && pct != last_pct)) {
+            last_bar = now;
+            report_progress();
+        }
     };
     auto write_sidecar = [&](const std::vector<fs::path>& outs, int frame, double secs, const FrameJobResult& r, int status,
                              const std::string& msg) {
@@ -198,9 +238,10 @@ int run_batch(const BatchOptions& opt, const FrameRenderFn& render) {
         const std::string text = frame_stats_json(frame, secs, r, peak_rss_mb(), host, status, msg);
         auto w = write_file_atomic(side, [&](const fs::path& tmp) -> Expected<void> {
             FILE* f = std::fopen(tmp.c_str(), "wb");
-            if (!f) return fail(SourceLoc{tmp.string()}, std::strerror(errno));
+            if (!f) return fail(Error::os(SourceLoc{tmp.string()}, "cannot open", errno));
             const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-            if (std::fclose(f) != 0 || !ok) return fail(SourceLoc{tmp.string()}, "write failed");
+            const int write_errno = ok ? 0 : errno;
+            if (std::fclose(f) != 0 || !ok) return fail(Error::os(SourceLoc{tmp.string()}, "write failed", write_errno ? write_errno : errno));
             return {};
         });
         if (!w) err << "md3render: frame " << frame << ": stats sidecar: " << w.error().str() << std::endl;
@@ -234,14 +275,15 @@ int run_batch(const BatchOptions& opt, const FrameRenderFn& render) {
             ++sum.skipped;
             sum.frames.push_back(oc);
             ++done;
+            ++written;
             report_progress();
             continue;
         }
         if (opt.check_writable && !outs.empty()) {
-            int e = 0;
-            std::string why = check_output_dirs(outs, &e);
-            if (!why.empty()) {
-                const bool tr = is_transient_errno(e);
+            auto checked = check_output_folders(outs);
+            if (!checked) {
+                const std::string why = checked.error().str();
+                const bool tr = is_transient_error(checked.error());
                 clear_bar();
                 err << "md3render: frame " << frame << " FAILED" << (tr ? " (transient)" : "") << ": " << why << std::endl;
                 oc.state = tr ? FrameOutcome::State::Transient : FrameOutcome::State::Failed;
@@ -258,9 +300,12 @@ int run_batch(const BatchOptions& opt, const FrameRenderFn& render) {
         clear_bar();
         log << "frame " << frame << " start " << count << std::endl;
         const auto t0 = clock::now();
+        frame_start = t0;
+        frame_fraction = 0.0;
+        bar_label = "frame " + std::to_string(frame);
         Expected<FrameJobResult> r = [&]() -> Expected<FrameJobResult> {
             try {
-                return render(frame, *cancel);
+                return render(frame, *cancel, on_frame_progress);
             } catch (const std::exception& ex) {
                 return fail(SourceLoc{}, std::string("exception: ") + ex.what());
             } catch (...) {
@@ -269,6 +314,8 @@ int run_batch(const BatchOptions& opt, const FrameRenderFn& render) {
         }();
         const double secs = std::chrono::duration<double>(clock::now() - t0).count();
         oc.seconds = secs;
+        frame_fraction = 0.0;
+        bar_label.clear();
         clear_bar();
         if (r) {
             FrameJobResult res = *r;
@@ -280,6 +327,9 @@ int run_batch(const BatchOptions& opt, const FrameRenderFn& render) {
                 << ": " << main_out << std::endl;
             oc.state = FrameOutcome::State::Rendered;
             ++sum.rendered;
+            ++written;
+            ++rendered_count;
+            work_seconds += secs;
             write_sidecar(outs, frame, secs, res, 0, {});
         } else if (cancel->load()) {
             err << "md3render: frame " << frame << " abandoned (stop requested): " << r.error().str() << std::endl;

@@ -5,8 +5,9 @@
 // Exit status of run_batch:
 //   0   every requested frame was written (or already existed with skip_existing)
 //   1   a frame failed to render/write (the loop stops at the first failure unless keep_going)
-//   75  transient trouble only (EX_TEMPFAIL: output directory unwritable, disk full, read-only fs);
-//       Slurm's RequeueExit=75 requeues such a task. A hard failure (1) wins over 75.
+//   75  transient trouble only (EX_TEMPFAIL: disk full, over quota, stale NFS handle: an Error of kind
+//       Transient); Slurm's RequeueExit=75 requeues such a task. A hard failure (1) wins over 75.
+//       Permission errors (EACCES, EPERM, EROFS) are permanent: requeueing cannot fix them.
 //   130 / 143  stopped by SIGINT / SIGTERM (128 + signal) after the frame in flight finished or
 //       abandoned itself (the callback sees `cancel`). A second signal exits at once (128 + signal);
 //       atomic writes still leave no partial frame, only a temp file cleaned at the next start.
@@ -35,14 +36,21 @@ struct FrameJobResult {
 // Renders AND writes one frame's outputs atomically; returns an Error on failure. It should poll
 // `cancel` (set by SIGINT/SIGTERM) and may return early with an error when it is set.
 using FrameRenderFn = std::function<Expected<FrameJobResult>(int frame, const std::atomic<bool>& cancel)>;
+// Progress inside the frame in flight (samples or tiles done of total); may be called from any one
+// thread at a time (the integrator serialises its callback).
+using FrameProgressFn = std::function<void(uint64_t done, uint64_t total)>;
+using FrameRenderProgressFn =
+    std::function<Expected<FrameJobResult>(int frame, const std::atomic<bool>& cancel, const FrameProgressFn& progress)>;
 
-// Errors whose message starts with this prefix are transient (exit 75).
+// Transient errors (exit 75) are those of kind ErrorKind::Transient (loaders/base/error.h), never
+// decided from the message text. transient_error marks one (and prefixes "transient: " for the log).
 inline constexpr const char* kTransientPrefix = "transient: ";
-Error transient_error(Error e);  // prefixes the message (idempotent)
-// Transient: the "transient:" prefix, or the message carries the strerror text of EACCES, EPERM on
-// a write, ENOSPC, EDQUOT or EROFS (what write_file_atomic / create_directories report).
+Error transient_error(Error e);  // idempotent
 bool is_transient_error(const Error& e);
-bool is_transient_errno(int err);
+
+// Creates the folder of every output and checks it is writable (with a probe file: access() says yes
+// to root on a read-only mount). Errors name the folder and strerror; kind System or Transient.
+Expected<void> check_output_folders(const std::vector<std::filesystem::path>& outputs);
 
 struct FrameOutcome {
     enum class State { Pending, Rendered, Skipped, Failed, Transient, Cancelled };
@@ -69,7 +77,7 @@ struct BatchOptions {
     std::ostream* err = nullptr;         // errors (default std::cerr)
     bool stats_sidecar = true;           // "<outputs_of(f)[0]>.json" per rendered/failed frame
     bool clean_stale_temps = true;       // remove dead writers' temp files in the output folders first
-    bool check_writable = true;          // before rendering: output folder creatable and writable, else 75
+    bool check_writable = true;          // before rendering: output folders creatable and writable, else 1 (75 if transient)
     bool keep_going = false;             // render the remaining frames after a failed one
     bool install_signal_handlers = true; // SIGINT/SIGTERM set the cancel flag (restored on return)
     std::atomic<bool>* cancel = nullptr; // optional external cancel flag (tests, embedding)
@@ -77,7 +85,15 @@ struct BatchOptions {
     BatchSummary* summary = nullptr;     // optional detailed outcome
 };
 
-int run_batch(const BatchOptions& options, const FrameRenderFn& render);
+// Progress counts written frames (rendered or skipped) plus the fraction of the frame in flight; a
+// failed frame adds nothing, so after a failure the percentage stays what was really written. On a
+// terminal the bar shows it live with the frame's and the batch's ETA; in logs the "Progress: NN%"
+// lines follow each whole percent.
+int run_batch(const BatchOptions& options, const FrameRenderProgressFn& render);
+int run_batch(const BatchOptions& options, const FrameRenderFn& render);  // no progress inside frames
+
+// "1:05" / "1:02:03" for an ETA in seconds ("-" when unknown).
+std::string format_eta(double seconds);
 
 // The sidecar text run_batch writes (one JSON object, newline-terminated).
 std::string frame_stats_json(int frame, double seconds, const FrameJobResult& r, double peak_rss_mb,

@@ -1,4 +1,4 @@
-// renderer/farm/farm_paths.cpp — scene loading and output-pattern resolution for farm commands.
+// renderer/farm/farm_paths.cpp — scene loading, and the one frame + output resolution of every command.
 #include "renderer/farm/farm_paths.h"
 
 #include <fnmatch.h>
@@ -24,26 +24,63 @@ Expected<FarmScene> load_farm_scene(const fs::path& scene_file) {
     return FarmScene{std::move(desc), abs};
 }
 
-fs::path resolve_output_pattern(const FarmScene& scene, const std::string& out_override) {
-    std::error_code ec;
-    if (!out_override.empty()) return fs::absolute(out_override, ec);
-    const fs::path p = scene.desc.output.path;
-    return p.is_absolute() ? p : scene.path.parent_path() / p;
+namespace {
+
+fs::path expand_or_keep(const fs::path& pattern, int frame) {
+    auto s = expand_frame_pattern(pattern.string(), frame);
+    return s ? fs::path(*s) : pattern;
 }
 
-Expected<std::vector<int>> frames_for_scene(const FarmScene& scene, const std::string& spec) {
-    const int lo = scene.desc.frames.start, hi = scene.desc.frames.end;
-    if (spec.empty()) {
-        std::vector<int> all;
-        for (int f = lo; f <= hi; ++f) all.push_back(f);
-        return all;
+Expected<std::vector<int>> requested_frames(const SceneDesc& scene, const FrameRequest& r, std::vector<int>& dropped) {
+    const int lo = scene.frames.start, hi = scene.frames.end;
+    const std::string range = std::to_string(lo) + "-" + std::to_string(hi);
+    if (!r.spec.empty()) {
+        if (r.start || r.end) return fail(SourceLoc{"--frames"}, "give --frames or --frame-start/--frame-end, not both");
+        MD3R_TRY(std::vector<int> all, parse_frame_spec(r.spec));
+        std::vector<int> in = clamp_frames(all, lo, hi);
+        for (int f : all)
+            if (f < lo || f > hi) dropped.push_back(f);
+        if (in.empty())
+            return fail(SourceLoc{"--frames"}, "frames '" + r.spec + "' are all outside the scene range " + range);
+        return in;
     }
-    MD3R_TRY(std::vector<int> frames, parse_frame_spec(spec));
-    auto in = clamp_frames(frames, lo, hi);
-    if (in.empty())
-        return fail(SourceLoc{"--frames"}, "frames '" + spec + "' are all outside the scene range " + std::to_string(lo) + "-" +
-                                               std::to_string(hi));
-    return in;
+    if (r.start || r.end) return frames_from_start_end(r.start.value_or(lo), r.end.value_or(hi), r.step, lo, hi);
+    std::vector<int> all;
+    for (int f = lo; f <= hi; ++f) all.push_back(f);
+    return all;
+}
+
+bool ends_with_exr(const std::string& s) {
+    if (s.size() < 4) return false;
+    std::string ext = s.substr(s.size() - 4);
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ext == ".exr";
+}
+
+}  // namespace
+
+fs::path FramePlan::exr(int frame) const { return expand_or_keep(exr_pattern, frame); }
+fs::path FramePlan::preview(int frame) const { return expand_or_keep(preview_pattern, frame); }
+
+Expected<FramePlan> plan_frames(const SceneDesc& scene, const FrameRequest& r) {
+    FramePlan plan;
+    MD3R_TRY(plan.frames, requested_frames(scene, r, plan.dropped));
+    std::error_code ec;
+    if (!r.out.empty()) {
+        if (!ends_with_exr(r.out)) return fail(SourceLoc{"--out"}, "'" + r.out + "' must end in .exr");
+        if (r.out.find('\0') != std::string::npos) return fail(SourceLoc{"--out"}, "the pattern holds a NUL byte");
+        plan.exr_pattern = fs::absolute(r.out, ec);
+        plan.preview_pattern = fs::path(plan.exr_pattern).replace_extension(".png");
+    } else {
+        auto in_scene = [&](const fs::path& p) { return p.is_absolute() ? p : scene.scene_dir / p; };
+        plan.exr_pattern = in_scene(scene.output.path);
+        plan.preview_pattern = in_scene(scene.output.preview_path);
+    }
+    if (plan.frames.size() > 1 && !pattern_has_frame(plan.exr_pattern.string()))
+        return fail(SourceLoc{r.out.empty() ? "output.path" : "--out"},
+                    "'" + (r.out.empty() ? scene.output.path.string() : r.out) + "' has no frame number (#### or %04d) but " +
+                        std::to_string(plan.frames.size()) + " frames are requested");
+    return plan;
 }
 
 std::vector<int> frames_on_disk(const fs::path& pattern) {

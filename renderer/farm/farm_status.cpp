@@ -11,12 +11,19 @@
 
 namespace md3r {
 
-int farm_status(const FarmStatusOptions& o, std::ostream& out) {
+int farm_status(const FarmStatusOptions& o, std::ostream& out, std::ostream& err) {
     using clock = std::chrono::steady_clock;
     const auto t0 = clock::now();
     bool timed_out = false;
+    auto slurm_failed = [&](const Error& e) {
+        err << "md3render farm-status: job " << o.job_id << ": " << e.str() << std::endl;
+        return 1;
+    };
     if (o.wait) {
-        while (slurm_job_active(o.job_id)) {
+        for (;;) {
+            auto active = slurm_job_active(o.job_id);
+            if (!active) return slurm_failed(active.error());
+            if (!*active) break;
             if (o.release_requeued) {
                 if (int n = slurm_release_requeued(o.job_id))
                     out << "released " << n << " requeued task" << (n == 1 ? "" : "s") << " of job " << o.job_id << std::endl;
@@ -29,7 +36,9 @@ int farm_status(const FarmStatusOptions& o, std::ostream& out) {
         }
     }
     int failed_tasks = 0;
-    for (const auto& t : slurm_job_tasks(o.job_id)) {
+    auto tasks = slurm_job_tasks(o.job_id);
+    if (!tasks) return slurm_failed(tasks.error());
+    for (const auto& t : *tasks) {
         out << "task " << (t.task >= 0 ? std::to_string(t.task) : std::string("-")) << " (job " << t.job_id << "): " << t.state
             << " exit " << t.exit_code << ":" << t.exit_signal << " restarts " << t.restarts;
         if (!t.reason.empty() && t.reason != "None") out << " reason " << t.reason;

@@ -19,7 +19,9 @@ struct FarmStatusOptions {
 };
 
 // Prints one line per array task (state, exit code, restarts), the missing frames and a summary.
-// Returns 0 when every frame's file exists, 1 when some are missing, 75 on a wait timeout.
-int farm_status(const FarmStatusOptions& options, std::ostream& out);
+// Returns 0 when every frame's file exists, 1 when some are missing or Slurm could not be asked
+// (squeue / scontrol failing: the error goes to `err` and no frame summary is printed), 75 on a wait
+// timeout.
+int farm_status(const FarmStatusOptions& options, std::ostream& out, std::ostream& err);
 
 }  // namespace md3r

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <cctype>
+#include <cerrno>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -123,10 +124,13 @@ Expected<std::string> submit_sbatch(const std::string& script_text, const fs::pa
     const SourceLoc loc{script_path.string()};
     std::error_code ec;
     if (script_path.has_parent_path()) fs::create_directories(script_path.parent_path(), ec);
+    if (ec) return fail(Error::os(loc, "cannot create directory " + script_path.parent_path().string(), ec.value()));
     {
+        errno = 0;
         std::ofstream f(script_path, std::ios::binary | std::ios::trunc);
         f << script_text;
-        if (!f) return fail(loc, "cannot write the sbatch script");
+        f.flush();
+        if (!f) return fail(Error::os(loc, "cannot write the sbatch script", errno ? errno : EIO));
     }
     int st = 0;
     std::string out = run_capture("sbatch --parsable " + shell_quote(script_path.string()) + " 2>&1", &st);
@@ -177,20 +181,46 @@ std::vector<SlurmTaskState> parse_scontrol_jobs(const std::string& text) {
     return out;
 }
 
-bool slurm_job_active(const std::string& job_id) {
-    int st = 0;
-    const std::string out = run_capture("squeue -h -r -j " + shell_quote(job_id) + " -t PD,R,CG,CF,S -o %i 2>/dev/null", &st);
-    return st == 0 && out.find_first_not_of(" \n") != std::string::npos;
+namespace {
+
+std::string trimmed(std::string s) {
+    while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.pop_back();
+    return s;
 }
 
-std::vector<SlurmTaskState> slurm_job_tasks(const std::string& job_id) {
+// A Slurm query: stdout+stderr and status; "Invalid job id" (a finished job Slurm has purged) is not
+// a failure; any other non-zero status is, with the tool's own words.
+Expected<std::string> slurm_query(const std::string& tool, const std::string& command) {
     int st = 0;
-    return parse_scontrol_jobs(run_capture("scontrol -o show job " + shell_quote(job_id) + " 2>/dev/null", &st));
+    std::string out = run_capture(command + " 2>&1", &st);
+    if (st == 0) return out;
+    if (out.find("Invalid job id") != std::string::npos) return std::string();
+    return fail(SourceLoc{tool}, "failed (status " + std::to_string(st) + "): " +
+                                     (trimmed(out).empty() ? std::string("no output") : trimmed(out)));
+}
+
+}  // namespace
+
+Expected<bool> slurm_job_active(const std::string& job_id) {
+    MD3R_TRY(std::string out,
+             slurm_query("squeue", "squeue -h -r -j " + shell_quote(job_id) + " -t PD,R,CG,CF,S -o %i"));
+    // Each listed element is a line starting with the job id; anything else is a warning of squeue's.
+    std::istringstream lines(out);
+    for (std::string line; std::getline(lines, line);)
+        if (!line.empty() && std::isdigit(static_cast<unsigned char>(line[0]))) return true;
+    return false;
+}
+
+Expected<std::vector<SlurmTaskState>> slurm_job_tasks(const std::string& job_id) {
+    MD3R_TRY(std::string out, slurm_query("scontrol", "scontrol -o show job " + shell_quote(job_id)));
+    return parse_scontrol_jobs(out);
 }
 
 int slurm_release_requeued(const std::string& job_id) {
     int n = 0;
-    for (const auto& t : slurm_job_tasks(job_id))
+    auto tasks = slurm_job_tasks(job_id);
+    if (!tasks) return 0;
+    for (const auto& t : *tasks)
         if (t.state == "PENDING" && t.restarts > 0 && t.reason == "BeginTime") {
             int st = 0;
             run_capture("scontrol update jobid=" + shell_quote(t.job_id) + " StartTime=now 2>&1", &st);

@@ -63,9 +63,13 @@ struct SlurmTaskState {
 // Parses `scontrol -o show job <id>` output (one line per element, key=value fields).
 std::vector<SlurmTaskState> parse_scontrol_jobs(const std::string& text);
 
-// True while squeue still lists an unfinished element (PD,R,CG,CF,S) of job_id.
-bool slurm_job_active(const std::string& job_id);
-std::vector<SlurmTaskState> slurm_job_tasks(const std::string& job_id);
+// True while squeue still lists an unfinished element (PD,R,CG,CF,S) of job_id; false once Slurm no
+// longer knows the job ("Invalid job id"). An error (with squeue's own message) when squeue fails
+// otherwise: controller unreachable, command missing.
+Expected<bool> slurm_job_active(const std::string& job_id);
+// The elements of job_id from `scontrol -o show job` (empty once Slurm forgot the job); an error when
+// scontrol fails otherwise.
+Expected<std::vector<SlurmTaskState>> slurm_job_tasks(const std::string& job_id);
 
 // Requeued tasks are held about 2 minutes (EligibleTime = now + 121 s); this lifts the hold of
 // pending elements with Restarts > 0 (`scontrol update jobid=... StartTime=now`). Returns how many.

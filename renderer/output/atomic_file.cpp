@@ -17,8 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string errno_text(int e) { return std::strerror(e); }
-
 mode_t current_umask() {
     // Linux reports the umask in /proc/self/status; reading it there avoids changing process state.
     if (FILE* f = std::fopen("/proc/self/status", "r")) {
@@ -38,12 +36,13 @@ mode_t current_umask() {
     return m;
 }
 
-bool fsync_path(const fs::path& p, bool directory) {
+// 0 on success, else the errno of open/fsync.
+int fsync_path(const fs::path& p, bool directory) {
     const int fd = ::open(p.c_str(), (directory ? O_RDONLY | O_DIRECTORY : O_RDWR) | O_CLOEXEC);
-    if (fd < 0) return false;
-    const bool ok = ::fsync(fd) == 0 || errno == EINVAL;  // some filesystems refuse directory fsync
+    if (fd < 0) return errno;
+    const int err = ::fsync(fd) == 0 || errno == EINVAL ? 0 : errno;  // some filesystems refuse directory fsync
     ::close(fd);
-    return ok;
+    return err;
 }
 
 std::string random_suffix() {
@@ -70,7 +69,7 @@ Expected<void> write_file_atomic(const fs::path& final_path, const TempFileWrite
     const fs::path dir = final_path.has_parent_path() ? final_path.parent_path() : fs::path(".");
     std::error_code ec;
     fs::create_directories(dir, ec);
-    if (ec) return fail(loc, "cannot create directory " + dir.string() + ": " + ec.message());
+    if (ec) return fail(Error::os(loc, "cannot create directory " + dir.string(), ec.value()));
 
     const std::string name = final_path.filename().string();
     fs::path tmp;
@@ -83,7 +82,7 @@ Expected<void> write_file_atomic(const fs::path& final_path, const TempFileWrite
             break;
         }
         if (errno != EEXIST || attempt > 16)
-            return fail(loc, "cannot create temporary file " + tmp.string() + ": " + errno_text(errno));
+            return fail(Error::os(loc, "cannot create temporary file " + tmp.string(), errno));
     }
     auto discard = [&](Error e) -> Expected<void> {
         std::error_code ignore;
@@ -104,11 +103,10 @@ Expected<void> write_file_atomic(const fs::path& final_path, const TempFileWrite
 
     // Libraries create files with their own modes; the final file gets the umask default.
     if (::chmod(tmp.c_str(), 0666 & ~current_umask()) != 0)
-        return discard(Error(loc, "cannot set mode of " + tmp.string() + ": " + errno_text(errno)));
-    if (!fsync_path(tmp, false))
-        return discard(Error(loc, "cannot fsync " + tmp.string() + ": " + errno_text(errno)));
+        return discard(Error::os(loc, "cannot set mode of " + tmp.string(), errno));
+    if (int err = fsync_path(tmp, false)) return discard(Error::os(loc, "cannot fsync " + tmp.string(), err));
     if (::rename(tmp.c_str(), final_path.c_str()) != 0)
-        return discard(Error(loc, "cannot rename temporary file into place: " + errno_text(errno)));
+        return discard(Error::os(loc, "cannot rename " + tmp.string() + " into place", errno));
     fsync_path(dir, true);  // durability of the rename; failure here does not undo the write
     return {};
 }

@@ -16,8 +16,10 @@
 #include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenEXR/ImfStringAttribute.h>
 #include <OpenEXR/ImfThreading.h>
+#include <OpenEXR/IexErrnoExc.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <exception>
 #include <mutex>
@@ -136,6 +138,10 @@ Expected<void> write_exr(const FrameImage& fb, const fs::path& path, const ExrOp
             Imf::OutputFile out(tmp.c_str(), header);
             out.setFrameBuffer(frame);
             out.writePixels(fb.height);
+        } catch (const Iex::EnospcExc& e) {  // disk full / over quota: worth retrying
+            return fail(Error::os(loc, std::string("OpenEXR write failed: ") + e.what(), ENOSPC));
+        } catch (const Iex::EdquotExc& e) {
+            return fail(Error::os(loc, std::string("OpenEXR write failed: ") + e.what(), EDQUOT));
         } catch (const std::exception& e) {
             return fail(loc, std::string("OpenEXR write failed: ") + e.what());
         }

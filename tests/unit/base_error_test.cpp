@@ -1,7 +1,9 @@
 // Tests for loaders/base: error formatting, Expected propagation, the byte reader, quake_to_world.
 #include <gtest/gtest.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 #include "loaders/base/byte_reader.h"
@@ -20,6 +22,24 @@ TEST(Error, FormatsLineAndColumn) {
     EXPECT_EQ(e.str(), "scene.toml:14:9: unknown animation 'LEGS_RUNN'");
     EXPECT_EQ(Error(SourceLoc::at_line("a.cfg", 3), "x").str(), "a.cfg:3: x");
     EXPECT_EQ(Error("bare").str(), "bare");
+}
+
+TEST(Error, OsErrorsCarryStrerrorErrnoAndAKindByErrno) {
+    Error denied = Error::os(SourceLoc{"out/f.exr"}, "cannot create temporary file", EACCES);
+    EXPECT_EQ(denied.str(), "out/f.exr: cannot create temporary file: Permission denied");
+    EXPECT_EQ(denied.kind, ErrorKind::System);
+    EXPECT_EQ(denied.sys_errno, EACCES);
+    EXPECT_FALSE(denied.transient());
+    for (int e : {EPERM, EROFS, ENOTDIR, ENOENT}) EXPECT_FALSE(Error::os({}, "x", e).transient()) << std::strerror(e);
+    for (int e : {ENOSPC, EDQUOT, ESTALE}) {
+        EXPECT_TRUE(Error::os({}, "x", e).transient()) << std::strerror(e);
+        EXPECT_EQ(Error::os({}, "x", e).kind, ErrorKind::Transient);
+    }
+    EXPECT_EQ(Error("bad input").kind, ErrorKind::Invalid);
+    Error ctx = Error::os({}, "write", ENOSPC);
+    ctx.context("frame 3");  // context keeps the kind
+    EXPECT_TRUE(ctx.transient());
+    EXPECT_EQ(ctx.message, "frame 3: write: No space left on device");
 }
 
 static Expected<int> parse_positive(int v) {

@@ -4,7 +4,11 @@
 
 #include <signal.h>
 
+#include <cerrno>
+#include <cstring>
+#include <algorithm>
 #include <fstream>
+#include <set>
 #include <regex>
 #include <sstream>
 
@@ -17,6 +21,8 @@ namespace md3r {
 namespace {
 
 namespace fs = std::filesystem;
+
+Unexpected fail_frame(int f) { return fail(SourceLoc{}, "frame " + std::to_string(f) + " broke"); }
 
 struct Fixture {
     fs::path dir;
@@ -78,6 +84,57 @@ TEST(FarmBatch, ProgressLinesAreMonotonicDeadlineAndTractorFormats) {
     EXPECT_EQ(tractor, deadline);
 }
 
+// A renderer reporting `steps` progress updates inside each frame, failing the frames in `failing`.
+FrameRenderProgressFn stepping(Fixture& fx, int steps, std::set<int> failing = {}) {
+    return [&fx, steps, failing](int f, const std::atomic<bool>& c, const FrameProgressFn& progress) -> Expected<FrameJobResult> {
+        for (int i = 1; i <= steps; ++i) {
+            progress(i, steps);
+            if (failing.count(f) && 2 * i >= steps) return fail_frame(f);
+        }
+        return fx.writer()(f, c);
+    };
+}
+
+std::vector<int> progress_values(const std::string& log) {
+    std::istringstream in(log);
+    std::vector<int> out;
+    std::smatch m;
+    for (std::string line; std::getline(in, line);)
+        if (std::regex_match(line, m, std::regex("Progress: (\\d+)%"))) out.push_back(std::stoi(m[1]));
+    return out;
+}
+
+TEST(FarmBatch, ProgressInsideAFrameCountsTowardsTheBatch) {
+    Fixture fx("farm_batch_inframe", {1, 2});
+    ASSERT_EQ(run_batch(fx.opt, stepping(fx, 4)), 0);
+    EXPECT_EQ(progress_values(fx.log.str()), (std::vector<int>{0, 12, 25, 37, 50, 62, 75, 87, 100})) << fx.log.str();
+}
+
+TEST(FarmBatch, AfterAFailedFrameThePercentageIsWhatWasWritten) {
+    Fixture fx("farm_batch_honest", {1, 2, 3});
+    fx.opt.keep_going = true;
+    EXPECT_EQ(run_batch(fx.opt, stepping(fx, 2, {2})), 1);
+    const auto p = progress_values(fx.log.str());
+    ASSERT_FALSE(p.empty());
+    EXPECT_EQ(p.back(), 66) << fx.log.str();  // 2 of 3 frames written, never 100
+    EXPECT_EQ(std::count(p.begin(), p.end(), 100), 0) << fx.log.str();
+}
+
+TEST(FarmBatch, TerminalBarShowsTheFrameInFlightAndEtas) {
+    Fixture fx("farm_batch_bar", {1, 2});
+    fx.opt.progress_lines = false;
+    fx.opt.progress_bar = true;
+    ASSERT_EQ(run_batch(fx.opt, stepping(fx, 4)), 0);
+    const std::string log = fx.log.str();
+    EXPECT_NE(log.find("| frame 1 "), std::string::npos) << log;
+    EXPECT_NE(log.find("% ETA "), std::string::npos) << log;
+    EXPECT_NE(log.find("| batch ETA "), std::string::npos) << log;
+    EXPECT_EQ(log.find("Progress: "), std::string::npos) << log;
+    EXPECT_EQ(format_eta(65.0), "1:05");
+    EXPECT_EQ(format_eta(3723.0), "1:02:03");
+    EXPECT_EQ(format_eta(-1.0), "-");
+}
+
 TEST(FarmBatch, SkipExistingRendersOnlyMissingFrames) {
     Fixture fx("farm_batch_skip", {1, 2, 3, 4});
     std::ofstream(fx.out(2)) << "old";
@@ -124,14 +181,15 @@ TEST(FarmBatch, RenderErrorExitsOneAndStopsUnlessKeepGoing) {
 TEST(FarmBatch, TransientErrorsExit75AndHardErrorsWin) {
     EXPECT_TRUE(is_transient_error(transient_error(Error("license server busy"))));
     EXPECT_EQ(transient_error(transient_error(Error("x"))).message, "transient: x");
-    EXPECT_TRUE(is_transient_error(Error("out/f.exr: No space left on device")));
-    EXPECT_TRUE(is_transient_error(Error("cannot create directory out: Read-only file system")));
-    EXPECT_TRUE(is_transient_error(Error("open: Permission denied")));
+    EXPECT_TRUE(is_transient_error(Error::os(SourceLoc{"out/f.exr"}, "write", ENOSPC)));
+    EXPECT_TRUE(is_transient_error(Error::os(SourceLoc{"out/f.exr"}, "write", EDQUOT)));
+    // The kind decides, never the text: a message that merely mentions a transient errno is not one.
+    EXPECT_FALSE(is_transient_error(Error("texture 'No space left on device.tga' not found")));
     EXPECT_FALSE(is_transient_error(Error("scene.toml:3:1: unknown key")));
 
     Fixture fx("farm_batch_transient", {1, 2});
     EXPECT_EQ(run_batch(fx.opt, [](int, const std::atomic<bool>&) -> Expected<FrameJobResult> {
-                  return fail(SourceLoc{"out/f.0001.exr"}, "write: No space left on device");
+                  return fail(Error::os(SourceLoc{"out/f.0001.exr"}, "write", ENOSPC));
               }),
               75);
 
@@ -144,12 +202,28 @@ TEST(FarmBatch, TransientErrorsExit75AndHardErrorsWin) {
               1);
 }
 
+TEST(FarmBatch, PermissionErrorsArePermanentExit1) {
+    for (int err : {EACCES, EPERM, EROFS}) {
+        const Error e = Error::os(SourceLoc{"out/f.0001.exr"}, "cannot create temporary file", err);
+        EXPECT_FALSE(is_transient_error(e)) << std::strerror(err);
+        EXPECT_EQ(e.kind, ErrorKind::System);
+        EXPECT_EQ(e.sys_errno, err);
+        Fixture fx("farm_batch_perm_" + std::to_string(err), {1, 2});
+        EXPECT_EQ(run_batch(fx.opt, [&](int, const std::atomic<bool>&) -> Expected<FrameJobResult> { return fail(e); }), 1);
+        EXPECT_NE(fx.err.str().find("frame 1 FAILED: out/f.0001.exr: cannot create temporary file: " + std::string(std::strerror(err))),
+                  std::string::npos)
+            << fx.err.str();
+        EXPECT_EQ(fx.err.str().find("transient"), std::string::npos) << fx.err.str();
+    }
+}
+
 TEST(FarmBatch, UncreatableOutputFolderFailsBeforeRendering) {
     Fixture fx("farm_batch_nodir", {1});
     std::ofstream(fx.dir / "blocker") << "a file where a folder should be";
     fx.opt.outputs_of = [d = fx.dir](int) { return std::vector<fs::path>{d / "blocker" / "sub" / "f.exr"}; };
     EXPECT_EQ(run_batch(fx.opt, fx.writer()), 1);  // ENOTDIR is not transient
     EXPECT_TRUE(fx.rendered.empty());
+    EXPECT_NE(fx.err.str().find("cannot create output directory: Not a directory"), std::string::npos) << fx.err.str();
 }
 
 TEST(FarmBatch, WritesAJsonStatsSidecarPerFrame) {

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <fstream>
 #include <stdexcept>
 
@@ -44,6 +45,18 @@ TEST(OutputAtomic, WritesThroughTempAndCreatesParents) {
     EXPECT_FALSE(fs::exists(seen_tmp));
     EXPECT_EQ(count_entries(final_path.parent_path()), 1u);
     EXPECT_EQ(seen_tmp.filename().string().rfind(".out.txt.tmp." + std::to_string(::getpid()) + ".", 0), 0u);
+}
+
+TEST(OutputAtomic, UncreatableFolderNamesTheOsReason) {
+    const auto dir = test::scratch_dir("output_atomic_notdir");
+    std::ofstream(dir / "file") << "a file where a folder should be";
+    auto r = write_file_atomic(dir / "file" / "sub" / "out.exr", [&](const fs::path& tmp) { return write_text(tmp, "x"); });
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().str().find("cannot create directory " + (dir / "file" / "sub").string() + ": Not a directory"),
+              std::string::npos)
+        << r.error().str();
+    EXPECT_EQ(r.error().kind, ErrorKind::System);
+    EXPECT_EQ(r.error().sys_errno, ENOTDIR);
 }
 
 TEST(OutputAtomic, FailingWriterLeavesNoFinalAndNoTempFile) {
