@@ -65,7 +65,7 @@ bool load_scene(const RenderArgs& a, SceneDesc& out) {
         int w = 0, h = 0;
         if (!check(parse_resolution(a.res, w, h)) || !check(set_resolution(*scene, w, h))) return false;
     }
-    apply_asset_options(a.assets, scene->assets);
+    if (!check(apply_asset_options(a.assets, scene->assets))) return false;
     if (a.lod >= 0)
         for (auto& c : scene->characters) c.lod = a.lod;
     out = std::move(*scene);

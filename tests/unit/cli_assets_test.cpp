@@ -92,3 +92,42 @@ TEST(CliAssets, InfoAcceptsFilesAndFoldersOnDisk) {
     EXPECT_EQ(folder.status, 0) << folder.err;
     EXPECT_NE(folder.out.find("player sergei"), std::string::npos) << folder.out;
 }
+
+// Mods stack like the engine's fs_game (--game mymod = baseoa + the mymod folder beside it), and the
+// user's home game folder ($HOME/.openarena/baseoa, $HOME/.openarena/<mod>) is searched.
+TEST(CliAssets, GameModStacksOnTheBaseAndTheHomeFolderIsSearched) {
+    MD3R_REQUIRE_BASEOA();
+    auto dir = test::scratch_dir("cli_assets_game");
+    const fs::path base = dir / "oa" / "baseoa";
+    fs::create_directories(base);
+    fs::create_symlink(players_pk3(), base / "pak2-players.pk3");
+    auto put = [&](const fs::path& root, const std::string& name) {  // a copy of sergei's head as <name>.md3
+        fs::create_directories(root / "models/players/sergei");
+        return test::run_command("unzip -p " + q(players_pk3()) + " models/players/sergei/head.md3 > " +
+                                 q(root / "models/players/sergei" / (name + ".md3")))
+            .status;
+    };
+    ASSERT_EQ(put(dir / "oa" / "mymod", "frommod"), 0);
+    ASSERT_EQ(put(dir / "home" / ".openarena" / "baseoa", "fromhome"), 0);
+    ASSERT_EQ(put(dir / "home" / ".openarena" / "homemod", "fromhomemod"), 0);
+    const std::string env = "HOME=" + q(dir / "home") + " ";
+    const std::string info = env + exe() + " info --base " + q(base) + " ";
+
+    auto mod = test::run_command(info + "--game mymod models/players/sergei/frommod.md3");
+    EXPECT_EQ(mod.status, 0) << mod.err;
+    EXPECT_NE(mod.out.find((dir / "oa" / "mymod").string()), std::string::npos) << mod.out;
+    EXPECT_EQ(test::run_command(info + "models/players/sergei/frommod.md3").status, 2);  // not without --game
+    auto home = test::run_command(info + "models/players/sergei/fromhome.md3");
+    EXPECT_EQ(home.status, 0) << home.err;
+    auto home_mod = test::run_command(info + "--game homemod models/players/sergei/fromhomemod.md3");
+    EXPECT_EQ(home_mod.status, 0) << home_mod.err;
+    auto none = test::run_command(info + "--game nosuch sergei");
+    EXPECT_EQ(none.status, 2);
+    EXPECT_NE(none.err.find("--game: no folder 'nosuch' beside the base folders"), std::string::npos) << none.err;
+
+    auto render = test::run_command(env + exe() + " render " + tiny() + " --check --base " + q(base) + " --game mymod");
+    EXPECT_EQ(render.status, 0) << render.err;
+    auto bad = test::run_command(env + exe() + " render " + tiny() + " --check --base " + q(base) + " --game nosuch");
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_NE(bad.err.find("no folder 'nosuch'"), std::string::npos) << bad.err;
+}
