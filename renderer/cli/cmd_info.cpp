@@ -88,7 +88,9 @@ std::string range(int first, int num) {
 // the matching virtual path returned. Anything not on disk is a virtual path and returned unchanged.
 std::string disk_path_to_vpath(const std::string& path, AssetOptions& assets) {
     std::error_code ec;
-    if (path.empty() || !std::filesystem::exists(path, ec)) return path;
+    const bool md3 = path.size() > 4 && (path.compare(path.size() - 4, 4, ".md3") == 0 || path.compare(path.size() - 4, 4, ".MD3") == 0);
+    if (path.empty() || !(std::filesystem::is_directory(path, ec) || (md3 && std::filesystem::is_regular_file(path, ec))))
+        return path;  // not an MD3 or a folder on disk: a virtual path
     const std::filesystem::path abs = std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec), ec);
     const std::string s = abs.generic_string();
     const size_t models = s.rfind("/models/");
