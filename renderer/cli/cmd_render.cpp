@@ -97,8 +97,9 @@ int run_render(const RenderArgs& a) {
         if (preview) out.push_back(plan.preview(frame));
         return out;
     };
-    // Unwritable output folders fail before the assets load (the batch checks each frame again).
-    if (!a.check)
+    // Unwritable output folders fail before the assets load (the batch checks each frame it renders
+    // again; with --skip-existing only those, so a finished shot on a read-only mount still exits 0).
+    if (!a.check && !a.skip_existing)
         if (auto w = check_output_folders(outputs_of(frames.front())); !w) {
             std::cerr << "md3render render: " << w.error().str() << "\n";
             return w.error().transient() ? kExitTransient : kExitRenderError;

@@ -82,6 +82,25 @@ TEST(CliOutputs, ReadOnlyOutputFolderFailsBeforeRenderingWithExit1) {
     EXPECT_EQ(r.out.find("frame 1 start"), std::string::npos) << r.out;
 }
 
+// --resume of a finished shot on a read-only mount has nothing to write: exit 0, every frame skipped.
+TEST(CliOutputs, ResumeOfAFinishedShotOnAReadOnlyMountExits0) {
+    MD3R_REQUIRE_BASEOA();
+    auto dir = test::scratch_dir("cli_out_ro_resume");
+    const std::string render = exe() + " render " + tiny() + " --frames 1-2 --res 8x6 --spp 1 --out " + q(dir / "done" / "t.####.exr");
+    ASSERT_EQ(test::run_command(render).status, 0);
+    const std::string ro = "mount --bind " + q(dir / "done") + " " + q(dir / "done") + " && mount -o remount,bind,ro " + q(dir / "done");
+    const std::string ns = ::geteuid() == 0 ? "unshare -m" : "unshare -rm";
+    if (!have("unshare") || test::run_command(ns + " sh -c \"" + ro + "\"").status != 0)
+        GTEST_SKIP() << "cannot make a read-only bind mount here (" << ns << " + mount -o remount,bind,ro failed)";
+    auto r = test::run_command(ns + " sh -c \"" + ro + " && exec " + render + " --resume\"");
+    EXPECT_EQ(r.status, 0) << r.err << r.out;
+    EXPECT_NE(r.out.find("2 frames requested, 0 rendered, 2 skipped"), std::string::npos) << r.out;
+    // Without --resume the same folder is refused before anything renders.
+    auto again = test::run_command(ns + " sh -c \"" + ro + " && exec " + render + "\"");
+    EXPECT_EQ(again.status, 1) << again.err;
+    EXPECT_NE(again.err.find("Read-only file system"), std::string::npos) << again.err;
+}
+
 // A folder the user may not write (0555; as root the render runs as "nobody", since root ignores
 // modes): "Permission denied", exit 1, nothing rendered.
 TEST(CliOutputs, PermissionDeniedIsPermanentExit1) {
