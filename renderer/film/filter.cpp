@@ -30,40 +30,49 @@ float PixelFilter::eval(float x) const {
 
 FilterSampler::FilterSampler(const PixelFilter& filter) : filter_(filter) {
     if (!(filter_.radius > 0.0f)) filter_.radius = 0.5f;
-    const float r = filter_.radius, width = 2.0f * r / kBins;
-    double total = 0.0;
-    std::array<double, kBins> mass{};
+    box_ = filter_.kind == FilterKind::Box;
+    const float r = filter_.radius;
+    // 256-bin fit: bin masses by a 4-point midpoint rule (the filters are smooth inside a bin).
+    constexpr int kBins = 256;
+    const double width = 2.0 * r / kBins;
+    std::array<double, kBins + 1> cdf{};
     for (int i = 0; i < kBins; ++i) {
-        // Bin mass by a 4-point midpoint rule (the filters are smooth inside a bin).
         double m = 0.0;
-        for (int k = 0; k < 4; ++k) m += filter_.eval(-r + (i + (k + 0.5f) / 4.0f) * width);
-        mass[i] = m / 4.0 * width;
-        total += mass[i];
+        for (int k = 0; k < 4; ++k) m += filter_.eval(static_cast<float>(-r + (i + (k + 0.5) / 4.0) * width));
+        cdf[i + 1] = cdf[i] + m / 4.0 * width;
     }
-    double acc = 0.0;
-    for (int i = 0; i < kBins; ++i) {
-        cdf_[i] = static_cast<float>(acc / total);
-        pdf_[i] = static_cast<float>(mass[i] / total / width);
-        acc += mass[i];
-    }
-    cdf_[kBins] = 1.0f;
+    const double total = cdf[kBins];
     inv_norm_ = static_cast<float>(1.0 / (total * total));
+    // Invert the piecewise-linear CDF at u = k / kInverse.
+    int bin = 0;
+    for (int k = 0; k <= kInverse; ++k) {
+        const double u = total * k / kInverse;
+        while (bin < kBins - 1 && cdf[bin + 1] < u) ++bin;
+        const double m = cdf[bin + 1] - cdf[bin];
+        const double t = m > 0.0 ? std::clamp((u - cdf[bin]) / m, 0.0, 1.0) : 0.0;
+        inverse_[k] = static_cast<float>(-r + (bin + t) * width);
+    }
+    inverse_[0] = -r;
+    inverse_[kInverse] = r;
 }
 
 float FilterSampler::sample_1d(float u, float& pdf) const {
-    const float v = std::clamp(u, 0.0f, 1.0f);
-    int i = static_cast<int>(std::upper_bound(cdf_.begin(), cdf_.end(), v) - cdf_.begin()) - 1;
-    i = std::clamp(i, 0, kBins - 1);
-    while (i > 0 && !(pdf_[i] > 0.0f)) --i;
-    const float mass = cdf_[i + 1] - cdf_[i];
-    const float t = mass > 0.0f ? std::clamp((v - cdf_[i]) / mass, 0.0f, 1.0f) : 0.5f;
-    const float width = 2.0f * filter_.radius / kBins;
-    pdf = pdf_[i];
-    return std::clamp(-filter_.radius + (static_cast<float>(i) + t) * width, -filter_.radius, filter_.radius);
+    const float r = filter_.radius;
+    const float v = std::clamp(u, 0.0f, 1.0f) * kInverse;
+    const int k = std::min(static_cast<int>(v), kInverse - 1);
+    const float x0 = inverse_[k], x1 = inverse_[k + 1];
+    const float dx = x1 - x0;
+    // Density of x: each u-cell of width 1 / kInverse maps linearly onto [x0, x1].
+    pdf = dx > 0.0f ? 1.0f / (kInverse * dx) : 0.0f;
+    return std::clamp(x0 + (v - static_cast<float>(k)) * dx, -r, r);
 }
 
 FilterSampler::Offset FilterSampler::sample(vec2 u) const {
     Offset o;
+    if (box_) {
+        o.offset = (u * 2.0f - vec2(1.0f)) * filter_.radius;
+        return o;
+    }
     float px = 0.0f, py = 0.0f;
     o.offset = vec2(sample_1d(u.x, px), sample_1d(u.y, py));
     const float p = px * py;

@@ -24,23 +24,26 @@ struct PixelFilter {
     float eval(float x) const;
 };
 
-// Draws 2D sample offsets distributed like the (separable) filter.
+// Draws 2D sample offsets distributed like the (separable) filter, in O(1): each axis maps u through
+// a 1024-entry inverse CDF of a 256-bin fit of the filter (piecewise linear in u, so the density is
+// piecewise constant and known exactly), and the weight is f(x) f(y) / pdf(x, y), normalised to 1.
+// A box filter maps u linearly (weight exactly 1).
 class FilterSampler {
 public:
     explicit FilterSampler(const PixelFilter& filter);
     struct Offset {
         vec2 offset{0.0f};   // pixels from the pixel centre
-        float weight = 1.0f; // f(x) f(y) / pdf(x, y), normalised to 1 where the fit is exact
+        float weight = 1.0f; // f(x) f(y) / pdf(x, y) / (int f)^2: 1 where the fit is exact
     };
     // u: two uniforms in [0, 1).
     Offset sample(vec2 u) const;
 
 private:
-    static constexpr int kBins = 256;
+    static constexpr int kInverse = 1024;
     PixelFilter filter_;
-    std::array<float, kBins + 1> cdf_{};   // cumulative bin masses, cdf_[kBins] = 1
-    std::array<float, kBins> pdf_{};       // density of each bin per unit offset
-    float inv_norm_ = 1.0f;                // 1 / (int f dx)^2
+    bool box_ = false;
+    std::array<float, kInverse + 1> inverse_{};  // x at u = k / kInverse
+    float inv_norm_ = 1.0f;                      // 1 / (int f dx)^2
     float sample_1d(float u, float& pdf) const;
 };
 

@@ -166,7 +166,7 @@ DirectSample sample_direct(const TraceContext& ctx, const LightSelector& selecto
     d.light = lights[li].get();
     if (delta_only && !d.light->delta()) return d;
     const uint32_t dl = selector.sample_all() ? dim_light(depth, k) : db + 2;
-    d.ls = d.light->sample(sh.p, rng.uniform2(dl));
+    d.ls = d.light->sample_at(sh.p, sh.n, rng.uniform2(dl));
     if (!(d.ls.pdf > 0.0f) || glm::dot(d.ls.wi, sh.ng) <= 0.0f) return d;
     d.T = transmittance(ctx, offset_ray_origin(sh.p, sh.ng), d.ls.wi, d.ls.dist, time, li, rays);
     d.valid = true;
@@ -259,6 +259,7 @@ FilmSample trace_camera_sample(const TraceContext& ctx, const CameraRay& cr, con
     Ray ray = cr.ray;
     float prev_pdf = 0.0f;   // solid-angle pdf of the BSDF sample that produced `ray`
     vec3 prev_p(0.0f);       // origin of that sample (for light pdfs)
+    vec3 prev_n(0.0f, 0.0f, 1.0f);  // its shading normal
 
     // Weight of emission found by BSDF sampling (camera rays: 1).
     auto bsdf_hit_weight = [&](int depth, const Light& light, const vec3& dir) -> float {
@@ -268,7 +269,7 @@ FilmSample trace_camera_sample(const TraceContext& ctx, const CameraRay& cr, con
             case Sampling::Bsdf: return 1.0f;
             case Sampling::Light: return 0.0f;
             case Sampling::Mis:
-            default: return power_heuristic(prev_pdf, selector.probability(0) * light.pdf(prev_p, dir));
+            default: return power_heuristic(prev_pdf, selector.probability(0) * light.pdf_at(prev_p, prev_n, dir));
         }
     };
 
@@ -325,6 +326,7 @@ FilmSample trace_camera_sample(const TraceContext& ctx, const CameraRay& cr, con
         if (!(max_component(beta) > 0.0f) || !std::isfinite(beta.r + beta.g + beta.b)) break;  // any channel
         prev_pdf = bs.pdf;
         prev_p = sh.p;
+        prev_n = sh.n;
 
         if (set.russian_roulette && depth + 1 >= set.rr_start_depth) {
             const float q = std::clamp(1.0f - max_component(beta), 0.0f, 0.95f);

@@ -88,9 +88,10 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
             for (int x = tile.x0; x < tile.x1; ++x) {
                 // Independent sampler: time stratified over the pixel's samples with a per-pixel
                 // Cranley–Patterson shift (the Sobol sampler's dimension 4 is stratified already).
-                const float shift = SampleRng(settings.seed, settings.frame, x, y, -1).uniform(4);
+                const uint64_t pixel_key = PathSampler::pixel_key(settings.seed, settings.frame, x, y);
+                const float shift = SampleRng(pixel_key).uniform(4);
                 for (int s = 0; s < settings.spp; ++s) {
-                    const PathSampler rng(settings.sampler, settings.seed, settings.frame, x, y, s);
+                    const PathSampler rng(settings.sampler, pixel_key, settings.seed, settings.frame, x, y, s);
                     const FilterSampler::Offset fo = filter.sample(rng.uniform2(0));
                     const vec2 off = fo.offset;
                     const float w = fo.weight;

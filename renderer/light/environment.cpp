@@ -18,6 +18,19 @@ LightSample ConstantEnvironment::sample(const vec3&, vec2 u) const {
 }
 
 float ConstantEnvironment::pdf(const vec3&, const vec3&) const { return uniform_sphere_pdf(); }
+
+LightSample ConstantEnvironment::sample_at(const vec3&, const vec3& n, vec2 u) const {
+    LightSample s;
+    const vec3 local = sample_cosine_hemisphere(u);
+    s.wi = glm::normalize(Frame(n).to_world(local));
+    s.radiance = radiance_;
+    s.pdf = cosine_hemisphere_pdf(local.z);
+    return s;
+}
+
+float ConstantEnvironment::pdf_at(const vec3&, const vec3& n, const vec3& wi) const {
+    return cosine_hemisphere_pdf(glm::dot(n, wi));
+}
 vec3 ConstantEnvironment::radiance(const vec3&) const { return radiance_; }
 
 EnvironmentMap::EnvironmentMap(const ImageRGBA& image, float rotation_deg, float intensity)

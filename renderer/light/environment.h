@@ -13,11 +13,16 @@
 
 namespace md3r {
 
+// Without a normal it is sampled uniformly over the sphere; at a surface, cosine-weighted over the
+// normal's hemisphere (no sample wasted below the horizon; for a diffuse surface under an unblocked
+// sky the estimate is exact).
 class ConstantEnvironment final : public Light {
 public:
     explicit ConstantEnvironment(const vec3& radiance) : radiance_(radiance) {}
     LightSample sample(const vec3& p, vec2 u) const override;
     float pdf(const vec3& p, const vec3& wi) const override;
+    LightSample sample_at(const vec3& p, const vec3& n, vec2 u) const override;
+    float pdf_at(const vec3& p, const vec3& n, const vec3& wi) const override;
     vec3 radiance(const vec3& dir) const override;
     bool infinite() const override { return true; }
 

@@ -29,6 +29,11 @@ public:
     virtual LightSample sample(const vec3& p, vec2 u) const = 0;
     // Solid-angle density with which sample() would produce wi from p (0 for delta lights).
     virtual float pdf(const vec3& p, const vec3& wi) const = 0;
+    // The same for a receiving surface with (shading) normal n, which a light may use to put its
+    // samples where they count (the constant environment samples n's cosine-weighted hemisphere).
+    // Default: the normal-free versions.
+    virtual LightSample sample_at(const vec3& p, const vec3& /*n*/, vec2 u) const { return sample(p, u); }
+    virtual float pdf_at(const vec3& p, const vec3& /*n*/, const vec3& wi) const { return pdf(p, wi); }
     // Radiance arriving along -dir from this light: for infinite lights the radiance seen by a ray
     // escaping in direction dir; for area lights the radiance of the surface point hit by the ray.
     virtual vec3 radiance(const vec3& dir) const = 0;

@@ -32,7 +32,9 @@ void check_surface(const Material& mat, const ImageRGBA& img, const std::string&
             for (int k = 0; k < 3; ++k) {
                 ASSERT_NEAR(got[k], t[k] * mat.base_factor[k], 1e-5f) << what << " texel " << x << "," << y;
             }
-            if (mat.kind == Material::Opaque || mat.kind == Material::Cutout) ASSERT_EQ(got.a, 1.0f) << what;
+            if (mat.kind == Material::Opaque || mat.kind == Material::Cutout) {
+                ASSERT_EQ(got.a, 1.0f) << what;
+            }
             ++c.texels;
             c.alpha_zero_texels += t[3] == 0.0f;
         }
