@@ -10,10 +10,11 @@ namespace md3r {
 
 namespace {
 
-struct Basis {
-    vec3 pos, right, up, fwd;  // fwd = viewing direction (camera -Z)
-    float tan_half;
-};
+using Basis = CameraFrame;
+
+bool same_pose(const CameraPose& a, const CameraPose& b) {
+    return a.position == b.position && a.look_at == b.look_at && a.up == b.up && a.fov_y_deg == b.fov_y_deg;
+}
 
 Basis basis_of(const CameraPose& p) {
     Basis b;
@@ -59,8 +60,25 @@ CameraPose Camera::pose_at(float time) const {
     return r;
 }
 
+void Camera::prepare() {
+    cached_ = poses.size() == 1;
+    if (!cached_) return;
+    cached_pose_ = poses[0];
+    cached_frame_ = basis_of(cached_pose_);
+}
+
+CameraFrame Camera::frame_at(float time) const {
+    if (cached_ && poses.size() == 1 && same_pose(poses[0], cached_pose_)) return cached_frame_;
+    return basis_of(pose_at(time));
+}
+
+float Camera::view_depth(const vec3& p, float time) const {
+    const Basis b = frame_at(time);
+    return glm::dot(p - b.pos, b.fwd);
+}
+
 CameraRay Camera::generate_ray(vec2 film, vec2 lens_u, float time) const {
-    const Basis b = basis_of(pose_at(time));
+    const Basis b = frame_at(time);
     const float w = static_cast<float>(std::max(width, 1)), h = static_cast<float>(std::max(height, 1));
     auto dir_cam = [&](vec2 f) {
         const float sx = (2.0f * f.x / w - 1.0f) * b.tan_half * (w / h);
@@ -93,8 +111,7 @@ CameraRay Camera::generate_ray(vec2 film, vec2 lens_u, float time) const {
 }
 
 mat4 Camera::world_to_camera(float time) const {
-    const CameraPose p = pose_at(time);
-    const Basis b = basis_of(p);
+    const Basis b = frame_at(time);
     return glm::lookAt(b.pos, b.pos + b.fwd, b.up);
 }
 
@@ -105,7 +122,7 @@ mat4 Camera::world_to_ndc(float time) const {
 }
 
 bool Camera::project(const vec3& p, float time, vec2& film) const {
-    const Basis b = basis_of(pose_at(time));
+    const Basis b = frame_at(time);
     const vec3 d = p - b.pos;
     const float z = glm::dot(d, b.fwd);
     if (z <= 1e-8f) return false;

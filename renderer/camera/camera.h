@@ -33,6 +33,12 @@ float fov_from_focal_length(float focal_mm, float sensor_height_mm);
 // Aperture radius in metres of focal length f (mm) at f-stop N: (f / N) / 2.
 float aperture_radius_from_fstop(float focal_mm, float fstop);
 
+// The camera's orthonormal frame at one time.
+struct CameraFrame {
+    vec3 pos{0.0f}, right{1, 0, 0}, up{0, 1, 0}, fwd{0, 0, -1};  // fwd = viewing direction (camera -Z)
+    float tan_half = 0.364f;
+};
+
 class Camera {
 public:
     std::vector<CameraPose> poses{CameraPose{}};  // K >= 1 poses, shutter open .. close
@@ -42,6 +48,12 @@ public:
     float near_clip = 0.01f, far_clip = 1000.0f;  // only for world_to_ndc
 
     CameraPose pose_at(float time) const;
+    // Caches the frame of a single-pose (static) camera, so per-ray calls skip rebuilding it; the
+    // cache is used only while poses still holds that one pose (render_frame calls this).
+    void prepare();
+    CameraFrame frame_at(float time) const;
+    // Distance of a world point along the view axis (camera-space -z) at time.
+    float view_depth(const vec3& p, float time) const;
     // Ray through film point (pixels), lens sample in [0,1)^2, time in [0,1].
     CameraRay generate_ray(vec2 film, vec2 lens_u, float time) const;
     // World → camera (view) matrix at time.
@@ -51,6 +63,11 @@ public:
     // Film position (pixels) of a world point at time; false when behind the camera.
     bool project(const vec3& p, float time, vec2& film) const;
     float aspect() const { return height > 0 ? static_cast<float>(width) / static_cast<float>(height) : 1.0f; }
+
+private:
+    bool cached_ = false;
+    CameraPose cached_pose_;
+    CameraFrame cached_frame_;
 };
 
 }  // namespace md3r

@@ -183,8 +183,7 @@ void record_first_hit(const RenderScene& scene, const SurfaceHit& sh, const vec3
     out.alpha = 1.0f;
     out.albedo = albedo;
     out.normal = sh.n;
-    const vec4 pc = scene.camera.world_to_camera(time) * vec4(sh.p, 1.0f);
-    out.depth = -pc.z;
+    out.depth = scene.camera.view_depth(sh.p, time);
     const TriangleMesh& m = scene.accel->mesh(sh.mesh);
     out.ids[0] = static_cast<float>(m.object_id + 1u);
     out.ids[1] = static_cast<float>(m.part_id + 1u);

@@ -59,6 +59,7 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
     RenderScene local = scene;
     local.camera.width = settings.width;
     local.camera.height = settings.height;
+    local.camera.prepare();
 
     TraceContext ctx;
     ctx.scene = &local;
