@@ -4,26 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "renderer/core/grid_lerp.h"
+
 namespace md3r {
-
-namespace {
-
-struct StepLerp {
-    int k0 = 0, k1 = 0;
-    float f = 0.0f;
-};
-
-StepLerp bracket(int K, float time) {
-    StepLerp s;
-    if (K <= 1) return s;
-    const float x = std::clamp(time, 0.0f, 1.0f) * static_cast<float>(K - 1);
-    s.k0 = std::min(static_cast<int>(x), K - 2);
-    s.k1 = s.k0 + 1;
-    s.f = x - static_cast<float>(s.k0);
-    return s;
-}
-
-}  // namespace
 
 vec3 mesh_point_at_step(const TriangleMesh& m, uint32_t prim, float b1, float b2, int step) {
     const uint32_t i0 = m.indices[3 * prim], i1 = m.indices[3 * prim + 1], i2 = m.indices[3 * prim + 2];
@@ -41,9 +24,9 @@ SurfaceHit make_surface_hit(const TriangleMesh& m, const Hit& hit, const Ray& ra
     const uint32_t idx[3] = {m.indices[3 * hit.prim], m.indices[3 * hit.prim + 1], m.indices[3 * hit.prim + 2]};
     const float w[3] = {1.0f - hit.u - hit.v, hit.u, hit.v};
     const int K = std::max(m.time_steps(), 1);
-    const StepLerp s = bracket(K, ray.time);
+    const GridLerp s = grid_lerp(ray.time, K);
     vec3 P[3];
-    for (int i = 0; i < 3; ++i) P[i] = glm::mix(m.position(s.k0, idx[i]), m.position(s.k1, idx[i]), s.f);
+    for (int i = 0; i < 3; ++i) P[i] = glm::mix(m.position(s.i0, idx[i]), m.position(s.i1, idx[i]), s.f);
     sh.p = w[0] * P[0] + w[1] * P[1] + w[2] * P[2];
 
     vec3 ng = hit.ng;
@@ -51,10 +34,10 @@ SurfaceHit make_surface_hit(const TriangleMesh& m, const Hit& hit, const Ray& ra
     const float ngl = glm::length(ng);
     ng = ngl > 0.0f ? ng / ngl : -ray.dir;
     vec3 n = ng;
-    if (static_cast<int>(m.normals.size()) >= K && !m.normals.empty() && m.normals[s.k0].size() >= m.num_vertices &&
-        m.normals[s.k1].size() >= m.num_vertices) {
+    if (static_cast<int>(m.normals.size()) >= K && !m.normals.empty() && m.normals[s.i0].size() >= m.num_vertices &&
+        m.normals[s.i1].size() >= m.num_vertices) {
         vec3 acc(0.0f);
-        for (int i = 0; i < 3; ++i) acc += w[i] * glm::mix(m.normals[s.k0][idx[i]], m.normals[s.k1][idx[i]], s.f);
+        for (int i = 0; i < 3; ++i) acc += w[i] * glm::mix(m.normals[s.i0][idx[i]], m.normals[s.i1][idx[i]], s.f);
         const float l = glm::length(acc);
         if (l > 0.0f && std::isfinite(l)) n = acc / l;
     }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "renderer/core/grid_lerp.h"
 #include "renderer/material/ggx_energy_grid.h"
 
 namespace md3r {
@@ -13,28 +14,14 @@ namespace {
 
 #include "ggx_energy_tables.inc"
 
-struct Coord {
-    int i0 = 0, i1 = 0;
-    float f = 0.0f;
-};
-
-Coord coord(float x, int n) {
-    Coord c;
-    const float v = std::clamp(std::isfinite(x) ? x : 0.0f, 0.0f, 1.0f) * static_cast<float>(n - 1);
-    c.i0 = std::min(static_cast<int>(v), n - 2);
-    c.i1 = c.i0 + 1;
-    c.f = v - static_cast<float>(c.i0);
-    return c;
-}
-
 float lerp(float a, float b, float f) { return a + (b - a) * f; }
 
 }  // namespace
 
 GgxEnergy ggx_directional_energy(float mu, float roughness) {
     using namespace ggx_grid;
-    const Coord m = coord(std::sqrt(std::clamp(std::isfinite(mu) ? mu : 0.0f, 0.0f, 1.0f)), kMu);
-    const Coord r = coord(roughness, kRough);
+    const GridLerp m = grid_lerp(std::sqrt(std::clamp(std::isfinite(mu) ? mu : 0.0f, 0.0f, 1.0f)), kMu);
+    const GridLerp r = grid_lerp(roughness, kRough);
     auto at = [&](const float* t) {
         const float lo = lerp(t[r.i0 * kMu + m.i0], t[r.i0 * kMu + m.i1], m.f);
         const float hi = lerp(t[r.i1 * kMu + m.i0], t[r.i1 * kMu + m.i1], m.f);
@@ -44,7 +31,7 @@ GgxEnergy ggx_directional_energy(float mu, float roughness) {
 }
 
 GgxEnergy ggx_average_energy(float roughness) {
-    const Coord r = coord(roughness, ggx_grid::kRough);
+    const GridLerp r = grid_lerp(roughness, ggx_grid::kRough);
     return {lerp(kE1Avg[r.i0], kE1Avg[r.i1], r.f), lerp(kE5Avg[r.i0], kE5Avg[r.i1], r.f)};
 }
 

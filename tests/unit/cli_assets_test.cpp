@@ -15,12 +15,7 @@ namespace fs = std::filesystem;
 namespace {
 std::string exe() { return MD3R_EXE; }
 std::string tiny() { return std::string(MD3R_SOURCE_DIR) + "/tests/farm/tiny.toml"; }
-std::string q(const fs::path& p) {  // shell-quoted (test paths hold no single quote)
-    std::string s = "'";
-    s += p.string();
-    s += '\'';
-    return s;
-}
+std::string q(const fs::path& p) { return test::shell_quote(p); }
 std::string players_pk3() { return (test::baseoa_path() / "pak2-players.pk3").string(); }
 }  // namespace
 
