@@ -71,6 +71,8 @@ SurfaceResult find_surface(const TraceContext& ctx, Ray ray, int depth, const Pa
             through = true;
         } else if (mat.kind == Material::Translucent) {
             through = rng.uniform(dim_pass(depth, pass)) >= base.a;
+        } else if (mat.kind == Material::Hidden) {
+            through = true;  // (hidden surfaces are normally not even put in the accel)
         }
         if (!through) {
             r.found = true;
