@@ -41,6 +41,9 @@ struct SceneRender {
     SceneSampler sampler = SceneSampler::Sobol;
     SceneBvhUpdate bvh_update = SceneBvhUpdate::Auto;
     bool transparent_film = false;
+    bool adaptive = false;         // adaptive sampling (docs/sampling.md); spp is the cap
+    float noise_threshold = 0.01f;
+    int min_spp = 0;               // 0 = automatic
     SceneNormalDecode normal_decode = SceneNormalDecode::Seed;
     float exposure = 0.0f;  // stops, previews only
 };

@@ -386,6 +386,9 @@ std::unique_ptr<Shot> build_shot(const SceneDesc& desc, std::vector<Error>& erro
                                                              : FilterKind::BlackmanHarris;
     s.filter_radius = desc.render.filter_radius;
     s.sampler = desc.render.sampler == SceneSampler::Independent ? SamplerKind::Independent : SamplerKind::Sobol;
+    s.adaptive = desc.render.adaptive;
+    s.noise_threshold = desc.render.noise_threshold;
+    s.min_spp = desc.render.min_spp;
     if (!errors.empty()) return shot;
     BvhPolicy policy = desc.render.bvh_update == SceneBvhUpdate::Refit     ? BvhPolicy::Refit
                        : desc.render.bvh_update == SceneBvhUpdate::Rebuild ? BvhPolicy::Rebuild

@@ -10,8 +10,10 @@ Film::Film(int width, int height)
     : w_(std::max(width, 0)), h_(std::max(height, 0)), px_(static_cast<size_t>(w_) * h_) {}
 
 void Film::add(int x, int y, const FilmSample& s, vec2 offset, float weight) {
-    if (x < 0 || y < 0 || x >= w_ || y >= h_ || !(weight > 0.0f)) return;
+    if (x < 0 || y < 0 || x >= w_ || y >= h_) return;
     PixelAccum& p = px_[static_cast<size_t>(y) * w_ + x];
+    ++p.samples;
+    if (!(weight > 0.0f)) return;
     vec3 L = s.radiance;
     for (int i = 0; i < 3; ++i)
         if (!std::isfinite(L[i])) L[i] = 0.0f;  // never let one bad sample poison a pixel
@@ -37,7 +39,7 @@ void Film::add(int x, int y, const FilmSample& s, vec2 offset, float weight) {
     }
 }
 
-FrameImage Film::resolve() const {
+FrameImage Film::resolve(bool with_spp) const {
     FrameImage img;
     img.width = w_;
     img.height = h_;
@@ -82,6 +84,13 @@ FrameImage Film::resolve() const {
         img.channels[13].data[i] = p.ids[2];
         img.channels[14].data[i] = p.motion.x;
         img.channels[15].data[i] = p.motion.y;
+    }
+    if (with_spp) {
+        OutputChannel spp;
+        spp.name = "spp";
+        spp.data.resize(n);
+        for (size_t i = 0; i < n; ++i) spp.data[i] = static_cast<float>(px_[i].samples);
+        img.channels.push_back(std::move(spp));
     }
     return img;
 }

@@ -8,7 +8,8 @@
 // Output channels: R,G,B,A (half; RGB premultiplied by coverage as usual for EXR), albedo.R/G/B
 // (half), N.x/N.y/N.z (half, world space, renormalised mean), Z (float, camera-space distance
 // along the view axis; 0 = no hit), id.object/id.part/id.surface (float, id + 1, 0 = background),
-// motion.x/motion.y (float, pixels, film position at shutter close minus open, y down).
+// motion.x/motion.y (float, pixels, film position at shutter close minus open, y down); with
+// adaptive sampling also spp (float, camera samples the pixel received).
 #pragma once
 
 #include <vector>
@@ -44,6 +45,7 @@ struct PixelAccum {
     float ids[3] = {0.0f, 0.0f, 0.0f};
     vec2 motion{0.0f};
     float catcher_weight = 0.0f, catcher_occ = 0.0f, catcher_unocc = 0.0f;
+    uint32_t samples = 0;  // camera samples added (adaptive sampling: where samples went)
 };
 
 class Film {
@@ -54,8 +56,9 @@ public:
     // offset: sample position minus pixel centre (pixels); weight: filter weight (> 0).
     void add(int x, int y, const FilmSample& s, vec2 offset, float weight);
     const PixelAccum& pixel(int x, int y) const { return px_[static_cast<size_t>(y) * w_ + x]; }
-    // Resolve to channels (see header comment).
-    FrameImage resolve() const;
+    // Resolve to channels (see header comment); with_spp adds the float channel "spp" (samples per
+    // pixel, for adaptive sampling).
+    FrameImage resolve(bool with_spp = false) const;
 
 private:
     int w_, h_;

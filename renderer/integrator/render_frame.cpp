@@ -27,6 +27,38 @@ bool materials_all_opaque(const RenderScene& scene) {
     return true;
 }
 
+// Adaptive sampling's stopping rule for one pixel: the filter-weighted estimates of the even and the
+// odd samples (two independent half-buffers) are compared at checkpoints min_spp · 2^k; the pixel
+// stops when sum_c |I_c - A_c| / (1e-4 + sqrt(sum_c I_c)) < noise_threshold, with I the whole
+// estimate and A the even half (the relative error measure Cycles also uses). Deterministic: only
+// this pixel's own samples decide.
+class PixelConvergence {
+public:
+    explicit PixelConvergence(const RenderSettings& s)
+        : on_(s.adaptive && s.spp > 1), threshold_(s.noise_threshold),
+          next_(std::clamp(s.min_spp > 0 ? s.min_spp : std::max(16, s.spp / 16), 2, std::max(s.spp, 2))) {}
+    // Adds sample s (weighted radiance, weight); true when the pixel has converged.
+    bool add(int s, const vec3& weighted, float w) {
+        if (!on_) return false;
+        (s % 2 == 0 ? even_ : odd_) += weighted;
+        (s % 2 == 0 ? w_even_ : w_odd_) += w;
+        if (s + 1 < next_) return false;
+        next_ *= 2;
+        if (!(w_even_ > 0.0f) || !(w_odd_ > 0.0f)) return false;
+        const vec3 whole = (even_ + odd_) / (w_even_ + w_odd_), half = even_ / w_even_;
+        const vec3 d = glm::abs(whole - half);
+        const float err = (d.r + d.g + d.b) / (1e-4f + std::sqrt(std::max(0.0f, whole.r + whole.g + whole.b)));
+        return err < threshold_;
+    }
+
+private:
+    bool on_;
+    float threshold_;
+    int next_;
+    vec3 even_{0.0f}, odd_{0.0f};
+    float w_even_ = 0.0f, w_odd_ = 0.0f;
+};
+
 bool any_shadow_catcher(const RenderScene& scene) {
     for (const auto& m : scene.materials)
         if (m.shadow_catcher) return true;
@@ -73,7 +105,7 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
     const FilterSampler filter(PixelFilter{settings.filter, settings.filter_radius});  // importance-sampled offsets
     Film film(settings.width, settings.height);
     const std::vector<Tile> tiles = make_tiles(settings.width, settings.height, settings.tile_size);
-    std::vector<uint64_t> tile_rays(tiles.size(), 0), tile_rejected(tiles.size(), 0);
+    std::vector<uint64_t> tile_rays(tiles.size(), 0), tile_rejected(tiles.size(), 0), tile_samples(tiles.size(), 0);
     const uint64_t total = static_cast<uint64_t>(settings.width) * settings.height * settings.spp;
     std::atomic<bool> cancelled{false};
 
@@ -83,7 +115,7 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
             return;
         }
         ScopedFtzDaz ftz;
-        uint64_t rays = 0, rejected = 0;
+        uint64_t rays = 0, rejected = 0, traced = 0;
         const float spp_f = static_cast<float>(settings.spp);
         for (int y = tile.y0; y < tile.y1; ++y)
             for (int x = tile.x0; x < tile.x1; ++x) {
@@ -91,6 +123,7 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
                 // Cranley–Patterson shift (the Sobol sampler's dimension 4 is stratified already).
                 const uint64_t pixel_key = PathSampler::pixel_key(settings.seed, settings.frame, x, y);
                 const float shift = SampleRng(pixel_key).uniform(4);
+                PixelConvergence conv(settings);
                 for (int s = 0; s < settings.spp; ++s) {
                     const PathSampler rng(settings.sampler, pixel_key, settings.seed, settings.frame, x, y, s);
                     const FilterSampler::Offset fo = filter.sample(rng.uniform2(0));
@@ -110,10 +143,13 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
                         fs.radiance = vec3(0.0f);
                     }
                     film.add(x, y, fs, off, w);
+                    ++traced;
+                    if (conv.add(s, fs.radiance * w, w)) break;
                 }
             }
         tile_rays[tile.index] = rays;
         tile_rejected[tile.index] = rejected;
+        tile_samples[tile.index] = traced;
         if (progress) {
             const uint64_t n = static_cast<uint64_t>(tile.x1 - tile.x0) * (tile.y1 - tile.y0) * settings.spp;
             const uint64_t done = progress->samples_done.fetch_add(n) + n;
@@ -133,12 +169,13 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
     });
     if (cancelled.load()) return fail(SourceLoc{}, "render cancelled");
 
-    uint64_t rays = 0, rejected = 0;
+    uint64_t rays = 0, rejected = 0, traced = 0;
     for (uint64_t r : tile_rays) rays += r;
     for (uint64_t r : tile_rejected) rejected += r;
+    for (uint64_t r : tile_samples) traced += r;
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
 
-    FrameImage img = film.resolve();
+    FrameImage img = film.resolve(settings.adaptive);
     img.world_to_camera = local.camera.world_to_camera(0.5f);
     img.world_to_ndc = local.camera.world_to_ndc(0.5f);
     img.frame = settings.frame;
@@ -146,12 +183,13 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
     img.render_seconds = seconds;
     RenderStats st;
     st.rays = rays;
-    st.camera_samples = total;
+    st.camera_samples = traced;
     st.rejected_samples = rejected;
     st.seconds = seconds;
     img.extra["rays"] = std::to_string(rays);
     img.extra["mrays_per_s"] = std::to_string(st.mrays_per_second());
     img.extra["rejected_samples"] = std::to_string(rejected);
+    img.extra["spp_mean"] = std::to_string(static_cast<double>(traced) / (static_cast<double>(settings.width) * settings.height));
     if (stats) *stats = st;
     return img;
 }

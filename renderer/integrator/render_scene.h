@@ -36,6 +36,12 @@ struct RenderSettings {
     int threads = 0;              // 0 = all cores (tbb::task_arena)
     Sampling sampling = Sampling::Mis;
     SamplerKind sampler = SamplerKind::Sobol;  // renderer/core/path_sampler.h
+    // Adaptive sampling (docs/sampling.md): a pixel stops at the first checkpoint (min_spp, then
+    // doubling) where its two interleaved half-estimates agree to noise_threshold; spp is the cap.
+    // Off by default: measured on bench-still it does not yet pay (docs/sampling.md).
+    bool adaptive = false;
+    float noise_threshold = 0.01f;
+    int min_spp = 0;              // 0 = automatic: max(16, spp / 16), at most spp
     bool russian_roulette = true;
     int rr_start_depth = 3;
 };
@@ -58,7 +64,7 @@ struct RenderProgress {
 
 struct RenderStats {
     uint64_t rays = 0;            // closest-hit + shadow queries, summed over tiles in tile order
-    uint64_t camera_samples = 0;
+    uint64_t camera_samples = 0;   // traced (fewer than width * height * spp with adaptive sampling)
     uint64_t rejected_samples = 0;  // camera samples whose radiance was NaN/Inf (dropped to 0, reported)
     double seconds = 0.0;
     double mrays_per_second() const { return seconds > 0.0 ? static_cast<double>(rays) / seconds * 1e-6 : 0.0; }
