@@ -103,9 +103,13 @@ run_one() {
   [ -n "${MD3R_FUZZ_RUNS:-}" ] && extra+=("-runs=$MD3R_FUZZ_RUNS")
   # OIIO keeps caches between images, so per-input leak checks would run a full LSan scan on most
   # image inputs (10x slower); leaks of the image loader are caught by the unit tests under ASan.
-  [ "$n" = image ] && extra+=("-detect_leaks=0")
+  # The exit-time LSan scan is off too: OIIO 2.4 keeps one error string per failed ImageInput in a
+  # thread-local table it never frees, reported as leaks once the seeds hold many broken images
+  # (openarena-data's pak0.pk3).
+  local leaks=1
+  [ "$n" = image ] && { extra+=("-detect_leaks=0"); leaks=0; }
   [ -d "$root/tests/fuzz/seeds/$n" ] && extra+=("$root/tests/fuzz/seeds/$n")
-  ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=1}" \
+  ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=$leaks:allocator_may_return_null=1}" \
   UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}" \
     "$bdir/tests/fuzz/fuzz_$n" -max_total_time="$secs" -rss_limit_mb=2048 -timeout="${MD3R_FUZZ_TIMEOUT:-10}" -max_len="$(max_len "$n")" \
       -print_final_stats=1 -artifact_prefix="$bdir/artifacts/$n/" "$corpus/$n" "${extra[@]}" >"$log" 2>&1 || rc=$?
