@@ -14,9 +14,7 @@ void Film::add(int x, int y, const FilmSample& s, vec2 offset, float weight) {
     PixelAccum& p = px_[static_cast<size_t>(y) * w_ + x];
     ++p.samples;
     if (!(weight > 0.0f)) return;
-    vec3 L = s.radiance;
-    for (int i = 0; i < 3; ++i)
-        if (!std::isfinite(L[i])) L[i] = 0.0f;  // never let one bad sample poison a pixel
+    const vec3& L = s.radiance;  // finite: render_frame rejects (and counts) the rest
     p.weight += weight;
     if (s.catcher) {
         p.catcher_weight += weight;

@@ -53,7 +53,8 @@ public:
     Film(int width, int height);
     int width() const { return w_; }
     int height() const { return h_; }
-    // offset: sample position minus pixel centre (pixels); weight: filter weight (> 0).
+    // offset: sample position minus pixel centre (pixels); weight: filter weight (> 0). The radiance
+    // must be finite: render_frame rejects and counts non-finite samples before they get here.
     void add(int x, int y, const FilmSample& s, vec2 offset, float weight);
     const PixelAccum& pixel(int x, int y) const { return px_[static_cast<size_t>(y) * w_ + x]; }
     // Resolve to channels (see header comment); with_spp adds the float channel "spp" (samples per

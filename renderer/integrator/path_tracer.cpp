@@ -205,7 +205,7 @@ void shade_catcher(const TraceContext& ctx, const LightSelector& selector, const
     const int n = nee_count(selector, ctx.scene->lights);
     for (int k = 0; k < n; ++k) {
         const DirectSample d = sample_direct(ctx, selector, sh, 0, k, rng, time, rays);
-        if (!d.light || !(d.ls.pdf > 0.0f) || glm::dot(d.ls.wi, sh.ng) <= 0.0f) continue;
+        if (!d.valid) continue;
         const float cosn = glm::dot(d.ls.wi, sh.n);
         if (cosn <= 0.0f) continue;
         const float e = luminance(d.ls.radiance) * cosn / (d.ls.pdf * d.prob);

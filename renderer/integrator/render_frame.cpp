@@ -105,7 +105,10 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
     const FilterSampler filter(PixelFilter{settings.filter, settings.filter_radius});  // importance-sampled offsets
     Film film(settings.width, settings.height);
     const std::vector<Tile> tiles = make_tiles(settings.width, settings.height, settings.tile_size);
-    std::vector<uint64_t> tile_rays(tiles.size(), 0), tile_rejected(tiles.size(), 0), tile_samples(tiles.size(), 0);
+    struct TileCounts {
+        uint64_t rays = 0, rejected = 0, traced = 0;  // queries, NaN/Inf samples, camera samples
+    };
+    std::vector<TileCounts> tile_counts(tiles.size());
     const uint64_t total = static_cast<uint64_t>(settings.width) * settings.height * settings.spp;
     std::atomic<bool> cancelled{false};
 
@@ -115,7 +118,8 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
             return;
         }
         ScopedFtzDaz ftz;
-        uint64_t rays = 0, rejected = 0, traced = 0;
+        TileCounts c;
+        uint64_t& rays = c.rays;
         const float spp_f = static_cast<float>(settings.spp);
         for (int y = tile.y0; y < tile.y1; ++y)
             for (int x = tile.x0; x < tile.x1; ++x) {
@@ -139,17 +143,15 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
                     const CameraRay cr = local.camera.generate_ray(film_pos, rng.uniform2(2), t);
                     FilmSample fs = trace_camera_sample(ctx, cr, rng, rays);
                     if (!std::isfinite(fs.radiance.r + fs.radiance.g + fs.radiance.b)) {
-                        ++rejected;  // counted and reported (stats, sidecar, log), never silently zeroed
+                        ++c.rejected;  // counted and reported (stats, sidecar, log), never silently zeroed
                         fs.radiance = vec3(0.0f);
                     }
                     film.add(x, y, fs, off, w);
-                    ++traced;
+                    ++c.traced;
                     if (conv.add(s, fs.radiance * w, w)) break;
                 }
             }
-        tile_rays[tile.index] = rays;
-        tile_rejected[tile.index] = rejected;
-        tile_samples[tile.index] = traced;
+        tile_counts[tile.index] = c;
         if (progress) {
             const uint64_t n = static_cast<uint64_t>(tile.x1 - tile.x0) * (tile.y1 - tile.y0) * settings.spp;
             const uint64_t done = progress->samples_done.fetch_add(n) + n;
@@ -170,9 +172,11 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
     if (cancelled.load()) return fail(SourceLoc{}, "render cancelled");
 
     uint64_t rays = 0, rejected = 0, traced = 0;
-    for (uint64_t r : tile_rays) rays += r;
-    for (uint64_t r : tile_rejected) rejected += r;
-    for (uint64_t r : tile_samples) traced += r;
+    for (const TileCounts& t : tile_counts) {
+        rays += t.rays;
+        rejected += t.rejected;
+        traced += t.traced;
+    }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
 
     FrameImage img = film.resolve(settings.adaptive);
