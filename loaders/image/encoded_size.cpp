@@ -2,6 +2,7 @@
 #include "loaders/image/encoded_size.h"
 
 #include <algorithm>
+#include <cstdio>
 
 namespace md3r {
 namespace {
@@ -61,6 +62,31 @@ TgaHeader parse_tga_header(std::span<const std::byte> b) {
     const uint64_t cmap_entry = (byte_at(b, 7) + 7) / 8;
     h.data_offset = 18 + id_len + cmap_len * cmap_entry;
     return h;
+}
+
+std::string png_chunk_overrun(std::span<const std::byte> bytes) {
+    constexpr uint64_t kSignature = 8, kChunkFrame = 12;  // length + type + CRC
+    constexpr uint64_t kMaxChunkLength = 0x7fffffffu;     // PNG spec: lengths fit in 31 bits
+    uint64_t at = kSignature;
+    while (at + 8 <= bytes.size()) {
+        const uint64_t length = (uint64_t{byte_at(bytes, at)} << 24) | (byte_at(bytes, at + 1) << 16) |
+                                (byte_at(bytes, at + 2) << 8) | byte_at(bytes, at + 3);
+        std::string type;
+        for (uint64_t i = 4; i < 8; ++i) {
+            const unsigned c = byte_at(bytes, at + i);
+            type += (c >= 0x20 && c < 0x7f) ? static_cast<char>(c) : '?';
+        }
+        const uint64_t left = bytes.size() - at - std::min<uint64_t>(bytes.size() - at, kChunkFrame);
+        if (length > kMaxChunkLength || length > left) {
+            char offset[32];
+            std::snprintf(offset, sizeof offset, "0x%llx", static_cast<unsigned long long>(at));
+            return "chunk '" + type + "' at offset " + offset + " declares " + std::to_string(length) +
+                   " bytes but the file has " + std::to_string(left) + " left";
+        }
+        if (type == "IEND") break;
+        at += kChunkFrame + length;
+    }
+    return {};
 }
 
 PixelBudget encoded_pixel_budget(const std::string& ext, std::span<const std::byte> bytes, uint64_t width,

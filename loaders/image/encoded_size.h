@@ -37,4 +37,11 @@ struct PixelBudget {
 PixelBudget encoded_pixel_budget(const std::string& ext, std::span<const std::byte> bytes, uint64_t width,
                                  uint64_t height);
 
+// Walks a PNG's chunk list up to IEND and returns why it cannot be a well-formed file (a chunk
+// whose declared length runs past the end of the bytes, or over PNG's 2^31 - 1 limit), or an empty
+// string. libpng allocates each ancillary chunk (tEXt, iCCP, ...) by its declared length before it
+// reads it, so without this walk a 210-byte file declaring a 1.9 GB tEXt chunk allocates 1.9 GB
+// (found by fuzz_image).
+std::string png_chunk_overrun(std::span<const std::byte> bytes);
+
 }  // namespace md3r

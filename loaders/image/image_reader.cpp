@@ -188,6 +188,9 @@ Expected<ImageRGBA> decode_impl(std::span<const std::byte> bytes, const std::str
     if (tga.valid && (tga.image_type == 1 || tga.image_type == 9))
         return fail(SourceLoc{name}, "colour-mapped TGA (type " + std::to_string(tga.image_type) +
                                          ") is not supported (the engine reads types 2, 3, 10 and 11)");
+    if (ext == "png")
+        if (std::string why = png_chunk_overrun(bytes); !why.empty())
+            return fail(SourceLoc{name}, "truncated or corrupt png: " + why);
     auto r = decode_with(*in, name, ext, bytes, tga, opt);
     (void)in->geterror();
     (void)OIIO::geterror();

@@ -157,6 +157,27 @@ TEST(HostileImage, PngDeclaringMoreRowsThanZlibCanInflateIsRefused) {
               "at most 12288 (zlib inflates at most 1032:1 and each of its rows needs 16385 bytes)");
 }
 
+// libpng allocates an ancillary chunk by its declared length before reading it: a 1.9 GB tEXt
+// length in a tiny file (found by fuzz_image as an out-of-memory) is refused by the chunk walk.
+TEST(HostileImage, PngChunkDeclaringMoreBytesThanTheFileHoldsIsRefusedBeforeLibpngAllocates) {
+    std::vector<std::byte> png = png_header_only(64, 64);
+    std::vector<std::byte> text;
+    put_chunk(text, "tEXt", {std::byte('a'), std::byte(0), std::byte('b')});
+    text[0] = std::byte(0x70), text[1] = std::byte(0x69), text[2] = std::byte(0x63), text[3] = std::byte(0x2a);
+    png.insert(png.begin() + 33, text.begin(), text.end());  // after the signature and IHDR
+    auto r = decode_image(png, "text.png");
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().str(), "text.png: truncated or corrupt png: chunk 'tEXt' at offset 0x21 declares 1885954858 "
+                               "bytes but the file has " + std::to_string(png.size() - 33 - 12) + " left");
+    // The same file with an honest length decodes past the chunk walk (and fails only on its pixels).
+    text[0] = text[1] = text[2] = std::byte(0), text[3] = std::byte(3);
+    std::vector<std::byte> honest = png_header_only(64, 64);
+    honest.insert(honest.begin() + 33, text.begin(), text.end());
+    auto h = decode_image(honest, "honest.png");
+    ASSERT_FALSE(h.ok());
+    EXPECT_EQ(h.error().str().find("chunk"), std::string::npos) << h.error().str();
+}
+
 TEST(HostileImage, RealJpegWithItsFrameHeaderEnlargedIsRefusedByTheHuffmanBound) {
     MD3R_REQUIRE_BASEOA();
     std::vector<std::byte> b = real_jpeg();
