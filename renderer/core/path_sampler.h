@@ -23,11 +23,10 @@ enum class SamplerKind : uint8_t { Sobol, Independent };
 namespace sobol_detail {
 
 inline uint32_t reverse_bits(uint32_t x) {
-    x = ((x >> 1) & 0x55555555u) | ((x & 0x55555555u) << 1);
-    x = ((x >> 2) & 0x33333333u) | ((x & 0x33333333u) << 2);
+    x = __builtin_bswap32(x);  // bytes, then nibbles, pairs and bits within each byte
     x = ((x >> 4) & 0x0f0f0f0fu) | ((x & 0x0f0f0f0fu) << 4);
-    x = ((x >> 8) & 0x00ff00ffu) | ((x & 0x00ff00ffu) << 8);
-    return (x >> 16) | (x << 16);
+    x = ((x >> 2) & 0x33333333u) | ((x & 0x33333333u) << 2);
+    return ((x >> 1) & 0x55555555u) | ((x & 0x55555555u) << 1);
 }
 
 // A bijection of 32-bit words in which each bit depends only on the bits below it (multiplication
@@ -50,7 +49,8 @@ inline uint32_t owen_scramble(uint32_t x, uint32_t seed) {
 // First two Sobol dimensions of index i (bit 31 = the coarsest digit).
 inline uint32_t sobol0(uint32_t i) { return reverse_bits(i); }
 // The second dimension's generator matrix applied byte by byte: table[b][v] is the XOR of the
-// direction numbers of the set bits of v placed at byte b of the index.
+// direction numbers of the set bits of v placed at byte b of the index, stored bit-reversed (the
+// scramble below works on reversed values, so the reversal is folded into the table).
 struct Sobol1Tables {
     uint32_t t[4][256];
     constexpr Sobol1Tables() : t{} {
@@ -62,15 +62,19 @@ struct Sobol1Tables {
                 uint32_t r = 0;
                 for (int k = 0; k < 8; ++k)
                     if (x & (1 << k)) r ^= dir[8 * b + k];
-                t[b][x] = r;
+                uint32_t rev = 0;
+                for (int k = 0; k < 32; ++k) rev |= ((r >> k) & 1u) << (31 - k);
+                t[b][x] = rev;
             }
     }
 };
-inline constexpr Sobol1Tables kSobol1{};
-inline uint32_t sobol1(uint32_t i) {
-    return kSobol1.t[0][i & 0xffu] ^ kSobol1.t[1][(i >> 8) & 0xffu] ^ kSobol1.t[2][(i >> 16) & 0xffu] ^
-           kSobol1.t[3][i >> 24];
+inline constexpr Sobol1Tables kSobol1Reversed{};
+// reverse_bits(sobol1(i)).
+inline uint32_t sobol1_reversed(uint32_t i) {
+    const auto& t = kSobol1Reversed.t;
+    return t[0][i & 0xffu] ^ t[1][(i >> 8) & 0xffu] ^ t[2][(i >> 16) & 0xffu] ^ t[3][i >> 24];
 }
+inline uint32_t sobol1(uint32_t i) { return reverse_bits(sobol1_reversed(i)); }
 
 inline uint32_t hash32(uint64_t key, uint64_t v) { return static_cast<uint32_t>(mix64(key + (v + 1) * 0x9e3779b97f4a7c15ULL) >> 32); }
 
@@ -79,22 +83,61 @@ inline float to_unit(uint32_t x) { return static_cast<float>(x >> 8) * (1.0f / 1
 
 }  // namespace sobol_detail
 
+// The scramble seeds of one pixel. Each is a pure function of (pixel key, dimension), the same for
+// every sample of the pixel, so it is hashed on first use and looked up by the pixel's later
+// samples. The cache covers the camera and path-vertex dimensions (below 256) and the first 256
+// of the per-light range (path_tracer.cpp); other dimensions are hashed every time. One per pixel
+// and thread (about 3 KB); the numbers are the same with or without it.
+class PixelSeeds {
+public:
+    static constexpr uint32_t kLightDims = 0x20000000u;  // start of the per-light dimension range
+
+    explicit PixelSeeds(uint64_t pixel_key) : key_(pixel_key) {}
+    uint64_t key() const { return key_; }
+    // Seed of the sample-index shuffle of dimension pair `pair` (dims 2 pair, 2 pair + 1).
+    uint32_t pair_seed(uint32_t pair) const {
+        return cached(pair, kLightDims / 2, kPairSpan, pair_, pair_valid_, key_);
+    }
+    // Seed of the Owen scramble of dimension `dim`.
+    uint32_t coord_seed(uint32_t dim) const {
+        return cached(dim, kLightDims, kCoordSpan, coord_, coord_valid_, key_ ^ 0xa5a5a5a5a5a5a5a5ULL);
+    }
+
+private:
+    static constexpr uint32_t kPairSpan = 128, kCoordSpan = 256;
+    template <size_t N, size_t W>
+    static uint32_t cached(uint32_t v, uint32_t high_base, uint32_t span, uint32_t (&values)[N], uint64_t (&valid)[W],
+                           uint64_t key) {
+        uint32_t slot;
+        if (v < span) slot = v;
+        else if (v - high_base < span) slot = span + (v - high_base);
+        else return sobol_detail::hash32(key, v);
+        const uint64_t bit = 1ull << (slot & 63u);
+        if (!(valid[slot >> 6] & bit)) {
+            values[slot] = sobol_detail::hash32(key, v);
+            valid[slot >> 6] |= bit;
+        }
+        return values[slot];
+    }
+    uint64_t key_;
+    mutable uint64_t pair_valid_[2 * kPairSpan / 64] = {}, coord_valid_[2 * kCoordSpan / 64] = {};
+    mutable uint32_t pair_[2 * kPairSpan], coord_[2 * kCoordSpan];
+};
+
 class PathSampler {
 public:
     // The key of a pixel's streams (compute once per pixel).
     static uint64_t pixel_key(uint64_t seed, int frame, int x, int y) { return SampleRng(seed, frame, x, y, -1).key(); }
 
-    PathSampler(SamplerKind kind, uint64_t seed, int frame, int x, int y, int sample)
-        : PathSampler(kind, pixel_key(seed, frame, x, y), seed, frame, x, y, sample) {}
-    PathSampler(SamplerKind kind, uint64_t pixel_key, uint64_t seed, int frame, int x, int y, int sample)
-        : kind_(kind), pixel_key_(pixel_key), index_(static_cast<uint32_t>(sample)) {
+    // `seeds` belongs to pixel (x, y) and outlives the sampler.
+    PathSampler(SamplerKind kind, const PixelSeeds& seeds, uint64_t seed, int frame, int x, int y, int sample)
+        : kind_(kind), seeds_(&seeds), rev_index_(sobol_detail::reverse_bits(static_cast<uint32_t>(sample))) {
         if (kind_ == SamplerKind::Independent) rng_ = SampleRng(seed, frame, x, y, sample);
     }
 
     float uniform(uint32_t dim) const {
         if (kind_ == SamplerKind::Independent) return rng_.uniform(dim);
-        const uint32_t i = shuffled_index(dim >> 1);
-        return coordinate(i, dim);
+        return coordinate(shuffled_index(dim >> 1), dim);
     }
     vec2 uniform2(uint32_t dim) const {
         if (kind_ == SamplerKind::Independent) return rng_.uniform2(dim);
@@ -107,18 +150,22 @@ public:
 private:
     SamplerKind kind_;
     SampleRng rng_;
-    uint64_t pixel_key_;
-    uint32_t index_;
+    const PixelSeeds* seeds_;
+    uint32_t rev_index_;  // the sample index, bit-reversed
 
     // Shuffle: bit k of the index flips by a function of its bits above k, so the first 2^m
-    // samples are one aligned block of 2^m Sobol points (a (0,m,2)-net), in a random order.
+    // samples are one aligned block of 2^m Sobol points (a (0,m,2)-net), in a random order. This
+    // is owen_scramble(index, seed) with the inner reversal precomputed.
     uint32_t shuffled_index(uint32_t pair) const {
-        return sobol_detail::owen_scramble(index_, sobol_detail::hash32(pixel_key_, pair));
+        using namespace sobol_detail;
+        return reverse_bits(lower_bits_permutation(rev_index_, seeds_->pair_seed(pair)));
     }
+    // owen_scramble(sobol_d(i), seed): the scramble reverses its input, which undoes sobol0's
+    // reversal and is folded into sobol1's table.
     float coordinate(uint32_t i, uint32_t dim) const {
         using namespace sobol_detail;
-        const uint32_t v = (dim & 1u) ? sobol1(i) : sobol0(i);
-        return to_unit(owen_scramble(v, hash32(pixel_key_ ^ 0xa5a5a5a5a5a5a5a5ULL, dim)));
+        const uint32_t reversed = (dim & 1u) ? sobol1_reversed(i) : i;
+        return to_unit(reverse_bits(lower_bits_permutation(reversed, seeds_->coord_seed(dim))));
     }
 };
 

@@ -127,9 +127,10 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
                 // Cranley–Patterson shift (the Sobol sampler's dimension 4 is stratified already).
                 const uint64_t pixel_key = PathSampler::pixel_key(settings.seed, settings.frame, x, y);
                 const float shift = SampleRng(pixel_key).uniform(4);
+                const PixelSeeds seeds(pixel_key);
                 PixelConvergence conv(settings);
                 for (int s = 0; s < settings.spp; ++s) {
-                    const PathSampler rng(settings.sampler, pixel_key, settings.seed, settings.frame, x, y, s);
+                    const PathSampler rng(settings.sampler, seeds, settings.seed, settings.frame, x, y, s);
                     const FilterSampler::Offset fo = filter.sample(rng.uniform2(0));
                     const vec2 off = fo.offset;
                     const float w = fo.weight;
