@@ -73,6 +73,7 @@ void parse_render(TableReader& r, SceneRender& out) {
     }
     r.get_int("spp", out.spp, between(1, 1 << 20));
     r.get_int("max_depth", out.max_depth, between(1, 1024));
+    r.get_int("light_samples", out.light_samples, between(1, 8));
     r.get_u64("seed", out.seed);
     r.get_int("threads", out.threads, between(0, 1024));
     r.get_enum("filter", out.filter,

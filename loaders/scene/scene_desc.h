@@ -34,6 +34,7 @@ struct SceneRender {
     int height = 540;
     int spp = 64;
     int max_depth = 8;
+    int light_samples = 4;  // next-event samples per light at the first surface hit (1..8)
     uint64_t seed = 0;
     int threads = 0;  // 0 = all hardware threads
     SceneFilter filter = SceneFilter::Gaussian;

@@ -48,6 +48,8 @@ public:
     float near_clip = 0.01f, far_clip = 1000.0f;  // only for world_to_ndc
 
     CameraPose pose_at(float time) const;
+    // True when the camera has one pose for the whole shutter (its frame does not depend on time).
+    bool is_static() const { return poses.size() <= 1; }
     // Caches the frame of a single-pose (static) camera, so per-ray calls skip rebuilding it; the
     // cache is used only while poses still holds that one pose (render_frame calls this).
     void prepare();

@@ -378,6 +378,7 @@ std::unique_ptr<Shot> build_shot(const SceneDesc& desc, std::vector<Error>& erro
     s.height = desc.render.height;
     s.spp = desc.render.spp;
     s.max_depth = desc.render.max_depth;
+    s.light_samples = desc.render.light_samples;
     s.seed = desc.render.seed;
     s.threads = desc.render.threads;
     s.transparent_film = desc.render.transparent_film;

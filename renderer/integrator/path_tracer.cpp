@@ -23,8 +23,12 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 // direction, 6: BSDF lobe, 7: Russian roulette}. 2D decisions sit on even dimensions, which the
 // Sobol sampler stratifies jointly (renderer/core/path_sampler.h).
 uint32_t dim_base(int depth) { return 8u + 16u * static_cast<uint32_t>(depth); }
-// Per-light NEE samples (when every light is sampled) get their own range: 2 dims per light.
+// Per-light NEE samples (when every light is sampled) get their own range: 2 dims per light and
+// light sample j (light + 4 j < 32).
 uint32_t dim_light(int depth, int light) { return 0x20000000u + 64u * static_cast<uint32_t>(depth) + 2u * static_cast<uint32_t>(light); }
+// Light samples j >= 1 of a vertex that picks one light: pick (+0) and position (+2, +3).
+uint32_t dim_pick(int depth, int j) { return 0x30000000u + 64u * static_cast<uint32_t>(depth) + 4u * static_cast<uint32_t>(j); }
+constexpr int kMaxLightSamples = 8;
 // Stochastic pass-through decisions get their own dimension range.
 uint32_t dim_pass(int depth, int pass) { return 0x40000000u + 256u * static_cast<uint32_t>(depth) + static_cast<uint32_t>(pass); }
 
@@ -157,17 +161,18 @@ struct DirectSample {
     float T = 0.0f;
 };
 
+// Light sample j of the vertex (its own dimensions).
 DirectSample sample_direct(const TraceContext& ctx, const LightSelector& selector, const SurfaceHit& sh, int depth,
-                           int k, const PathSampler& rng, float time, uint64_t& rays, bool delta_only = false) {
+                           int k, int j, const PathSampler& rng, float time, uint64_t& rays, bool delta_only = false) {
     DirectSample d;
     const LightList& lights = ctx.scene->lights;
-    const uint32_t db = dim_base(depth);
+    const uint32_t db = j == 0 ? dim_base(depth) : dim_pick(depth, j);
     d.prob = 1.0f;
     const int li = selector.sample_all() ? k : selector.pick(rng.uniform(db), d.prob);
     if (li < 0) return d;
     d.light = lights[li].get();
     if (delta_only && !d.light->delta()) return d;
-    const uint32_t dl = selector.sample_all() ? dim_light(depth, k) : db + 2;
+    const uint32_t dl = selector.sample_all() ? dim_light(depth, k + LightSelector::kSampleAllMax * j) : db + 2;
     d.ls = d.light->sample_at(sh.p, sh.n, rng.uniform2(dl));
     if (!(d.ls.pdf > 0.0f) || glm::dot(d.ls.wi, sh.ng) <= 0.0f) return d;
     d.T = transmittance(ctx, offset_ray_origin(sh.p, sh.ng), d.ls.wi, d.ls.dist, time, li, rays);
@@ -191,6 +196,7 @@ void record_first_hit(const RenderScene& scene, const SurfaceHit& sh, const vec3
     out.ids[1] = static_cast<float>(m.part_id + 1u);
     out.ids[2] = static_cast<float>(m.surface_id + 1u);
     const int K = std::max(m.time_steps(), 1);
+    if (K == 1 && scene.camera.is_static()) return;  // nothing moves: the motion is exactly 0
     const vec3 p0 = mesh_point_at_step(m, sh.prim, sh.b1, sh.b2, 0);
     const vec3 p1 = mesh_point_at_step(m, sh.prim, sh.b1, sh.b2, K - 1);
     vec2 f0, f1;
@@ -204,7 +210,7 @@ void shade_catcher(const TraceContext& ctx, const LightSelector& selector, const
     out.catcher = true;
     const int n = nee_count(selector, ctx.scene->lights);
     for (int k = 0; k < n; ++k) {
-        const DirectSample d = sample_direct(ctx, selector, sh, 0, k, rng, time, rays);
+        const DirectSample d = sample_direct(ctx, selector, sh, 0, k, 0, rng, time, rays);
         if (!d.valid) continue;
         const float cosn = glm::dot(d.ls.wi, sh.n);
         if (cosn <= 0.0f) continue;
@@ -214,24 +220,37 @@ void shade_catcher(const TraceContext& ctx, const LightSelector& selector, const
     }
 }
 
-// Next-event estimation at a path vertex (every light when there are few, else one picked).
+// Light samples taken at a vertex of this depth (per light, or picks).
+int light_samples_at(const TraceContext& ctx, int depth) {
+    return depth == 0 ? std::clamp(ctx.settings->light_samples, 1, kMaxLightSamples) : 1;
+}
+
+// Next-event estimation at a path vertex (every light when there are few, else one picked), m
+// samples each (one for a delta light sampled on its own); with the BSDF sample they form a
+// multi-sample MIS estimator (power heuristic on m p_light against p_bsdf).
 vec3 estimate_direct(const TraceContext& ctx, const LightSelector& selector, const SurfaceHit& sh, const Frame& frame,
                      const Bsdf& bsdf, const vec3& wo, int depth, const PathSampler& rng, float time, uint64_t& rays) {
     vec3 L(0.0f);
     const Sampling mode = ctx.settings->sampling;
     const int n = nee_count(selector, ctx.scene->lights);
-    for (int k = 0; k < n; ++k) {
-        // BSDF-only validation mode: only delta lights are sampled explicitly.
-        const DirectSample d = sample_direct(ctx, selector, sh, depth, k, rng, time, rays, mode == Sampling::Bsdf);
-        if (!d.valid || d.T <= 0.0f) continue;
-        const vec3 wi = frame.to_local(d.ls.wi);
-        const vec3 f = bsdf.eval(wo, wi) * std::max(0.0f, wi.z);
-        if (!(max_component(f * d.ls.radiance) > 0.0f)) continue;
-        const float pl = d.ls.pdf * d.prob;
-        float w = 1.0f;
-        if (!d.ls.delta && mode == Sampling::Mis) w = power_heuristic(pl, bsdf.pdf(wo, wi));
-        L += f * d.ls.radiance * (d.T * w / pl);
-    }
+    const int m = light_samples_at(ctx, depth);
+    const float mf = static_cast<float>(m);
+    for (int j = 0; j < m; ++j)
+        for (int k = 0; k < n; ++k) {
+            // A delta light sampled on its own gives the same sample every time: once is enough.
+            const bool once = selector.sample_all() && ctx.scene->lights[k]->delta();
+            if (j > 0 && once) continue;
+            // BSDF-only validation mode: only delta lights are sampled explicitly.
+            const DirectSample d = sample_direct(ctx, selector, sh, depth, k, j, rng, time, rays, mode == Sampling::Bsdf);
+            if (!d.valid || d.T <= 0.0f) continue;
+            const vec3 wi = frame.to_local(d.ls.wi);
+            const vec3 f = bsdf.eval(wo, wi) * std::max(0.0f, wi.z);
+            if (!(max_component(f * d.ls.radiance) > 0.0f)) continue;
+            const float pl = d.ls.pdf * d.prob, count = once ? 1.0f : mf;
+            float w = 1.0f;
+            if (!d.ls.delta && mode == Sampling::Mis) w = power_heuristic(count * pl, bsdf.pdf(wo, wi));
+            L += f * d.ls.radiance * (d.T * w / (count * pl));
+        }
     return L;
 }
 
@@ -270,7 +289,9 @@ FilmSample trace_camera_sample(const TraceContext& ctx, const CameraRay& cr, con
             case Sampling::Bsdf: return 1.0f;
             case Sampling::Light: return 0.0f;
             case Sampling::Mis:
-            default: return power_heuristic(prev_pdf, selector.probability(0) * light.pdf_at(prev_p, prev_n, dir));
+            default:
+                return power_heuristic(prev_pdf, static_cast<float>(light_samples_at(ctx, depth - 1)) *
+                                                     selector.probability(0) * light.pdf_at(prev_p, prev_n, dir));
         }
     };
 

@@ -44,6 +44,9 @@ struct RenderSettings {
     int min_spp = 0;              // 0 = automatic: max(16, spp / 16), at most spp
     bool russian_roulette = true;
     int rr_start_depth = 3;
+    // Next-event samples per light at the first surface a camera ray hits (1..8); deeper vertices
+    // take one. Combined with the BSDF sample by the multi-sample power heuristic.
+    int light_samples = 4;
 };
 
 struct RenderScene {

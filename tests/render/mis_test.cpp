@@ -143,4 +143,46 @@ TEST(Mis, DeltaSunIsLitInEveryMode) {
     }
 }
 
+// More shadow-ray samples at the first hit (render.light_samples) combine with the BSDF sample by
+// the multi-sample power heuristic: the mean is unchanged and the noise falls. Per pixel over 16
+// independent renders each, |mean_1 - mean_4| < 5 stderr; and 4 samples must cut the pixels'
+// standard deviation below 0.75 x that of 1 (ideal: 0.5 for light-sampled direct light).
+TEST(Mis, MoreLightSamplesAtTheFirstHitKeepTheMeanAndCutTheNoise) {
+    SphereLightScene sc;
+    sc.ts.scene.camera.width = 16;
+    sc.ts.scene.camera.height = 16;
+    constexpr int kRuns = 16;
+    auto runs_with = [&](int light_samples) {
+        std::vector<std::vector<float>> runs;
+        for (int k = 0; k < kRuns; ++k) {
+            RenderSettings s = box_settings(16, 16, 16);
+            s.max_depth = 1;
+            s.light_samples = light_samples;
+            s.seed = 2000 + k + 100 * light_samples;
+            runs.push_back(channel(sc.ts.render(s), "R"));
+        }
+        return runs;
+    };
+    const auto one = runs_with(1), four = runs_with(4);
+    int bad = 0;
+    double sd1 = 0.0, sd4 = 0.0;
+    for (size_t i = 0; i < 256; ++i) {
+        double m[2] = {0, 0}, m2[2] = {0, 0};
+        for (int k = 0; k < kRuns; ++k) {
+            m[0] += one[k][i], m2[0] += double(one[k][i]) * one[k][i];
+            m[1] += four[k][i], m2[1] += double(four[k][i]) * four[k][i];
+        }
+        double var[2];
+        for (int j = 0; j < 2; ++j) {
+            m[j] /= kRuns;
+            var[j] = std::max(0.0, m2[j] / kRuns - m[j] * m[j]) * kRuns / (kRuns - 1);
+        }
+        sd1 += std::sqrt(var[0]);
+        sd4 += std::sqrt(var[1]);
+        if (std::fabs(m[0] - m[1]) > 5.0 * std::sqrt((var[0] + var[1]) / kRuns) + 1e-5) ++bad;
+    }
+    EXPECT_EQ(bad, 0);
+    EXPECT_LT(sd4, 0.75 * sd1) << "mean pixel sd: 1 sample " << sd1 / 256 << ", 4 samples " << sd4 / 256;
+}
+
 }  // namespace md3r::test
