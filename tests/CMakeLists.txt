@@ -81,3 +81,11 @@ set_tests_properties(docs.limits_tests_exist PROPERTIES LABELS docs TIMEOUT 60)
 # docs/material.md must name only tests that exist.
 add_test(NAME docs.material_tests_exist COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/material_tests_exist.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.material_tests_exist PROPERTIES LABELS docs TIMEOUT 60)
+
+# Python checks of the documents against the code (standard library only; python3 is in
+# scripts/packages.txt).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# Every code comment that cites the MD3 format reference names a section heading that exists there.
+add_test(NAME docs.md3_format_citations
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/md3_format_citations.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.md3_format_citations PROPERTIES LABELS docs TIMEOUT 60)

@@ -1,6 +1,6 @@
-// loaders/md3/md3_frames_tags.cpp — reading frames and tags (md3-format.md (i) items 8 and the
-// finite-float part of 10). Tags are kept as stored; scaled axes are only reported here and are
-// normalised at evaluation time (tag_lerp.h).
+// loaders/md3/md3_frames_tags.cpp — reading frames and tags with their checks
+// (docs/md3-format.md §layout.frame, §layout.tag, §checks.frames). Tags are kept as stored; scaled
+// axes are only reported here and are normalised at evaluation time (tag_lerp.h).
 #include <algorithm>
 #include <cmath>
 #include <map>

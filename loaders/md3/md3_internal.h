@@ -63,8 +63,8 @@ Expected<Md3Surface> read_surface(const ReadContext& c, uint64_t start, int inde
                                   uint64_t& size_out);
 
 // md3_validate.cpp: non-fatal checks.
-void warn_surface_quality(const ReadContext& c, const Md3Surface& s);   // (i) 7h, 7i, 7j, 7k
-void warn_surface_names(const ReadContext& c, const Md3Model& m);       // (i) 7l duplicates
-void warn_frame_bounds(const ReadContext& c, const Md3Model& m, uint64_t ofs_frames);  // (i) 10
+void warn_surface_quality(const ReadContext& c, const Md3Surface& s);   // §checks.quality
+void warn_surface_names(const ReadContext& c, const Md3Model& m);       // duplicate names
+void warn_frame_bounds(const ReadContext& c, const Md3Model& m, uint64_t ofs_frames);  // frame bounds
 
 }  // namespace md3r::md3_detail

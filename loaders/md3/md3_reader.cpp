@@ -1,5 +1,6 @@
-// loaders/md3/md3_reader.cpp — read_md3: header checks (md3-format.md (i) items 1-6), the surface
-// walk, and the order in which frames, tags, surfaces and normal fix-ups are processed.
+// loaders/md3/md3_reader.cpp — read_md3: header checks (docs/md3-format.md §checks.header, numbered
+// as there), the surface walk, and the order in which frames, tags, surfaces and normal fix-ups are
+// processed.
 //
 // Allocation bound: every count is checked against the file size (count x record size must fit in
 // its block, which must fit in the file) before anything is allocated, so memory use is bounded by a
@@ -46,14 +47,14 @@ Expected<Md3Model> read_md3(std::span<const std::byte> data, std::string_view fi
     ReadContext c{ByteReader(data), std::string(file_name), options, diagnostics};
     const uint64_t size = c.r.size();
 
-    // (i) 1: size.
+    // 1: size.
     if (size < kHeaderSize)
         return c.error(0, "file too small (" + std::to_string(size) + " bytes, the header needs 108)");
     if (size > options.max_file_bytes)
         return c.error(0, "file too large (" + std::to_string(size) + " bytes, limit " +
                               std::to_string(options.max_file_bytes) + ")");
 
-    // (i) 2: ident. Big-endian (byte-swapped) files are recognised and refused.
+    // 2: ident. Big-endian (byte-swapped) files are recognised and refused.
     const auto* bytes = reinterpret_cast<const char*>(data.data());
     if (std::memcmp(bytes, "IDP3", 4) != 0) {
         if (std::memcmp(bytes, "3PDI", 4) == 0)
@@ -62,11 +63,11 @@ Expected<Md3Model> read_md3(std::span<const std::byte> data, std::string_view fi
         std::snprintf(buf, sizeof buf, "bad ident %08x (expected IDP3)", static_cast<unsigned>(c.r.u32(0).value_or(0)));
         return c.error(kHdrIdent, buf);
     }
-    // (i) 3: version.
+    // 3: version.
     if (const int32_t v = c.i32(kHdrVersion); v != kVersion)
         return c.error(kHdrVersion, "unsupported version " + std::to_string(v) + " (expected 15)");
 
-    // (i) 4: counts.
+    // 4: counts.
     const Count counts[3] = {{"numFrames", kHdrNumFrames, options.max_frames, kQ3MaxFrames},
                              {"numTags", kHdrNumTags, options.max_tags, kQ3MaxTags},
                              {"numSurfaces", kHdrNumSurfaces, options.max_surfaces, kQ3MaxSurfaces}};
@@ -86,7 +87,7 @@ Expected<Md3Model> read_md3(std::span<const std::byte> data, std::string_view fi
         if (value[i] > counts[i].q3_limit)
             c.warn(counts[i].field, std::string(counts[i].name) + " " + std::to_string(value[i]) +
                                         " exceeds Q3 limit " + std::to_string(counts[i].q3_limit));
-    // Absurd counts, before any allocation.
+    // 5: absurd counts, before any allocation.
     const uint64_t frame_bytes = static_cast<uint64_t>(num_frames) * kFrameSize;
     const uint64_t tag_bytes = static_cast<uint64_t>(num_frames) * static_cast<uint64_t>(num_tags) * kTagSize;
     if (kHeaderSize + frame_bytes + tag_bytes > size)
@@ -98,7 +99,7 @@ Expected<Md3Model> read_md3(std::span<const std::byte> data, std::string_view fi
                                             std::to_string(num_surfaces * kSurfaceHeaderSize) +
                                             " bytes, file has " + std::to_string(size));
 
-    // (i) 6: block offsets and extents.
+    // 6: block offsets and extents.
     const int64_t ofs_frames = c.i32(kHdrOfsFrames), ofs_tags = c.i32(kHdrOfsTags);
     const int64_t ofs_surfaces = c.i32(kHdrOfsSurfaces), ofs_end = c.i32(kHdrOfsEnd);
     MD3R_CHECK(check_block(c, "frames", kHdrOfsFrames, ofs_frames, frame_bytes));
@@ -116,7 +117,7 @@ Expected<Md3Model> read_md3(std::span<const std::byte> data, std::string_view fi
     MD3R_CHECK(md3_detail::read_frames(c, static_cast<uint64_t>(ofs_frames), m));
     MD3R_CHECK(md3_detail::read_tags(c, static_cast<uint64_t>(ofs_tags), m));
 
-    // (i) 5, 7: surfaces, following each surface's ofsEnd.
+    // Surfaces (there may be none), following each surface's ofsEnd: §checks.surface.
     m.surfaces.reserve(static_cast<size_t>(num_surfaces));
     uint64_t pos = static_cast<uint64_t>(ofs_surfaces);
     for (int s = 0; s < num_surfaces; ++s) {

@@ -1,5 +1,6 @@
-// loaders/md3/md3_surface.cpp — reading one MD3 surface (md3-format.md (i) item 7a-7g, 7i errors,
-// 7l name handling, and normal decoding with the 0x8000 fix of 9a).
+// loaders/md3/md3_surface.cpp — reading one MD3 surface: its checks in the order of
+// docs/md3-format.md §checks.surface, name handling (§layout.names), and normal decoding with the
+// 0x8000 fix (§normals.fixups).
 //
 // Winding: MD3 front faces are clockwise seen from outside. The renderer's convention is
 // counter-clockwise front faces, so every triangle's indices 1 and 2 are swapped here, once.
@@ -40,7 +41,7 @@ std::string engine_surface_name(const std::string& stored, bool& stripped) {
 Expected<Md3Surface> read_surface(const ReadContext& c, uint64_t start, int index, int model_frames,
                                   uint64_t& size_out) {
     const uint64_t size = c.r.size();
-    // 7a: the header fits.
+    // The header fits.
     if (!c.r.contains(start, kSurfaceHeaderSize))
         return c.error(start, "surface " + std::to_string(index) + " header " +
                                   range(start, start + kSurfaceHeaderSize) + " outside file (size " +
@@ -49,7 +50,7 @@ Expected<Md3Surface> read_surface(const ReadContext& c, uint64_t start, int inde
     s.file_offset = start;
     s.stored_name = c.name(start + kSrfName, kNameSize);
     const std::string label = "surface '" + s.stored_name + "': ";
-    // 7b: ident (the engine ignores it).
+    // Ident (the engine ignores it).
     if (std::memcmp(c.r.bytes(start, 4).data(), "IDP3", 4) != 0)
         c.warn(start, label + "surface ident is not IDP3 (ignored, like the engine)");
 
@@ -58,11 +59,11 @@ Expected<Md3Surface> read_surface(const ReadContext& c, uint64_t start, int inde
     const int32_t verts = c.i32(start + kSrfNumVerts);
     const int32_t tris = c.i32(start + kSrfNumTriangles);
     const int32_t ofs_end = c.i32(start + kSrfOfsEnd);
-    // 7c: frame count agreement (the xyz stride depends on it).
+    // Frame count agreement (the xyz stride depends on it).
     if (frames != model_frames)
         return c.error(start + kSrfNumFrames, "surface '" + s.stored_name + "' has " + std::to_string(frames) +
                                                   " frames, model has " + std::to_string(model_frames));
-    // 7d: non-negative counts, reader caps.
+    // Non-negative counts, reader caps.
     const struct { const char* what; uint64_t field; int32_t v; int cap; } counts[3] = {
         {"numShaders", kSrfNumShaders, shaders, c.options.max_shaders},
         {"numVerts", kSrfNumVerts, verts, c.options.max_verts},
@@ -74,14 +75,14 @@ Expected<Md3Surface> read_surface(const ReadContext& c, uint64_t start, int inde
             return c.error(start + k.field, label + k.what + " " + std::to_string(k.v) + " exceeds the reader limit " +
                                                 std::to_string(k.cap));
     }
-    // 7f: ofsEnd must advance the walk, and the surface must fit in the file.
+    // ofsEnd must advance the walk, and the surface must fit in the file.
     if (ofs_end <= 0)
         return c.error(start + kSrfOfsEnd, label + "non-positive ofsEnd (" + std::to_string(ofs_end) + ")");
     const uint64_t end = start + static_cast<uint64_t>(ofs_end);
     if (static_cast<uint64_t>(ofs_end) < kSurfaceHeaderSize || end > size)
         return c.error(start + kSrfOfsEnd, label + "ofsEnd " + std::to_string(ofs_end) + " gives surface " +
                                                range(start, end) + " outside file (size " + std::to_string(size) + ")");
-    // 7e: each payload inside [start + 108, end) (and so inside the file), 64-bit arithmetic.
+    // Each payload inside [start + 108, end) (and so inside the file), 64-bit arithmetic.
     Payload blocks[4] = {
         {"triangles", kSrfOfsTriangles, static_cast<uint64_t>(tris), kTriangleSize},
         {"shaders", kSrfOfsShaders, static_cast<uint64_t>(shaders), kShaderSize},
@@ -114,7 +115,7 @@ Expected<Md3Surface> read_surface(const ReadContext& c, uint64_t start, int inde
     for (int32_t i = 0; i < shaders; ++i)
         s.shaders.push_back(c.name(blocks[1].start + static_cast<uint64_t>(i) * kShaderSize, kNameSize));
 
-    // 7g: triangles; indices checked, winding converted CW -> CCW (swap indices 1 and 2).
+    // Triangles: indices checked, winding converted CW -> CCW (swap indices 1 and 2).
     s.triangles.resize(static_cast<size_t>(tris));
     for (int32_t t = 0; t < tris; ++t) {
         int32_t idx[3];
@@ -132,7 +133,7 @@ Expected<Md3Surface> read_surface(const ReadContext& c, uint64_t start, int inde
                                                static_cast<uint32_t>(idx[1])};
     }
 
-    // 7i: st finite (values outside [0,1] are legal: wrap addressing).
+    // st finite (values outside [0,1] are legal: wrap addressing).
     s.st.resize(static_cast<size_t>(verts));
     int outside = 0;
     for (int32_t v = 0; v < verts; ++v) {

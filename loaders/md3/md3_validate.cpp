@@ -1,4 +1,4 @@
-// loaders/md3/md3_validate.cpp — the non-fatal MD3 checks (md3-format.md (i) 7h, 7j, 7k, 7l, 10):
+// loaders/md3/md3_validate.cpp — the non-fatal MD3 checks (docs/md3-format.md §checks.quality):
 // degenerate / duplicate triangles, unreferenced vertices, shader counts, engine and format limits,
 // duplicate surface names, and frame bounds that do not contain the vertices.
 #include <algorithm>
@@ -17,7 +17,7 @@ void warn_surface_quality(const ReadContext& c, const Md3Surface& s) {
     const std::string label = "surface '" + s.stored_name + "': ";
     const int tris = static_cast<int>(s.triangles.size());
 
-    // 7h: degenerate triangles (repeated index or zero area at frame 0), duplicates, unreferenced.
+    // Degenerate triangles (repeated index or zero area at frame 0), duplicates, unreferenced.
     if (s.num_verts > 0 && tris > 0) {
         int repeated = 0, zero_area = 0, duplicates = 0;
         std::vector<std::array<uint32_t, 3>> sorted;
@@ -46,12 +46,12 @@ void warn_surface_quality(const ReadContext& c, const Md3Surface& s) {
         if (duplicates) c.warn(at, label + std::to_string(duplicates) + " duplicate triangle(s)");
         if (unused) c.warn(at, label + std::to_string(unused) + " unreferenced vertex(es)");
     }
-    // 7j: shaders.
+    // Shader counts.
     if (s.shaders.empty()) c.warn(at, label + "surface has no shader; needs a skin");
     else if (s.shaders.size() > 1) c.info(at, label + std::to_string(s.shaders.size()) + " shaders");
     if (static_cast<int>(s.shaders.size()) > kQ3MaxShaders)
         c.warn(at, label + std::to_string(s.shaders.size()) + " shaders exceeds MD3 limit " + std::to_string(kQ3MaxShaders));
-    // 7k: ioq3 renderergl1 limits (SHADER_MAX_VERTEXES 1000, SHADER_MAX_INDEXES 6000) and MD3 limits.
+    // ioq3 renderergl1 limits (SHADER_MAX_VERTEXES 1000, SHADER_MAX_INDEXES 6000) and MD3 limits.
     if (s.num_verts > kGl1MaxVerts || tris > kGl1MaxTriangles)
         c.warn(at, label + std::to_string(s.num_verts) + " vertices, " + std::to_string(tris) +
                        " triangles: exceeds ioq3 gl1 limit (999 vertices, 1999 triangles; the game would refuse it)");

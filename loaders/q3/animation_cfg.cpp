@@ -1,5 +1,5 @@
-// loaders/q3/animation_cfg.cpp — CG_ParseAnimationFile emulation (md3-format.md (e)) plus the
-// animation.cfg checks of (i), and the frame-range check against lower/upper.md3.
+// loaders/q3/animation_cfg.cpp — CG_ParseAnimationFile emulation with its checks
+// (docs/md3-format.md §animcfg), and the frame-range check against lower/upper.md3 (§animcfg.skip).
 #include "loaders/q3/animation_cfg.h"
 
 #include <cfloat>

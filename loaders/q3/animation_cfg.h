@@ -1,8 +1,8 @@
 // loaders/q3/animation_cfg.h — animation.cfg: the animation table of a Quake III player model.
 //
 // Owns the AnimId enumeration (the engine's bg_public.h order, including the derived records),
-// name lookup with typo suggestions, the CG_ParseAnimationFile grammar (md3-format.md (e)) with
-// the checks of (i), and the frame-range check against the MD3 parts.
+// name lookup with typo suggestions, the CG_ParseAnimationFile grammar with its checks
+// (docs/md3-format.md §animcfg), and the frame-range check against the MD3 parts (§animcfg.skip).
 #pragma once
 
 #include <array>

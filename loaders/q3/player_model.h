@@ -1,7 +1,7 @@
 // loaders/q3/player_model.h — a whole Quake III player loaded from the VFS: lower/upper/head MD3s
 // (LOD0), their skins resolved to surface materials, the animation table, and an optional weapon
 // (models/weapons2/<w>/<w>.md3 with its _barrel.md3). Required tags and animation frame ranges
-// are checked here (md3-format.md (d), (i) "Player assembly checks").
+// are checked here (docs/md3-format.md §assembly, §files, §animcfg.skip).
 #pragma once
 
 #include <optional>

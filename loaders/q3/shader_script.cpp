@@ -1,5 +1,5 @@
-// loaders/q3/shader_script.cpp — the shader-script subset parser (ParseShader/ParseStage
-// semantics for the keywords in md3-format.md (g)) and the first-definition-wins library.
+// loaders/q3/shader_script.cpp — the shader-script subset parser (ParseShader/ParseStage semantics
+// for the keywords of docs/md3-format.md §shaders) and the first-definition-wins library.
 #include "loaders/q3/shader_script.h"
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 // loaders/q3/shader_script.h — scripts/*.shader: the subset of the Quake III shader language that
-// player models use (md3-format.md (g)), parsed into plain records, and the library that finds a
-// shader by name the way R_FindShader does.
+// player models use (docs/md3-format.md §shaders), parsed into plain records, and the library that
+// finds a shader by name the way R_FindShader does.
 //
 // Load order: the engine concatenates the script texts in reverse listing order and the first
 // definition of a name wins. ShaderLibrary keeps the FIRST definition added, and

@@ -1,5 +1,5 @@
-// loaders/q3/skin.h — .skin files: the engine's CommaParse grammar (RE_RegisterSkin, md3-format.md
-// (f)) with its quirks reported as warnings, and the skin file search order of cgame.
+// loaders/q3/skin.h — .skin files: the engine's CommaParse grammar (RE_RegisterSkin) with its quirks
+// reported as warnings, and the skin file search order of cgame (docs/md3-format.md §skins, §skins.lookup).
 #pragma once
 
 #include <string>

@@ -1,5 +1,5 @@
-// loaders/q3/surface_material.cpp — skin value -> render class, following R_FindShader,
-// ParseStage (a missing stage image drops that stage and all later ones) and md3-format.md (g).
+// loaders/q3/surface_material.cpp — skin value -> render class, following R_FindShader, ParseStage
+// (a missing stage image drops that stage and all later ones) and docs/md3-format.md §shaders.classes.
 // Texture names the VFS refuses outright (.., drive letters, NUL, overlong) are not "missing": the
 // surface gets the default grey texture and a warning naming the path.
 #include "loaders/q3/surface_material.h"

@@ -1,6 +1,6 @@
 // loaders/q3/surface_material.h — what a skin value means for rendering: R_FindShader's lookup
 // (script shader first, then an image with the extension fallback) reduced to the render classes
-// of md3-format.md (g). Pure data; the renderer's material module turns it into BSDFs.
+// of docs/md3-format.md §shaders.classes. Pure data; the renderer's material module turns it into BSDFs.
 #pragma once
 
 #include <string>

@@ -2,7 +2,7 @@
 // which two MD3 frames to blend and by how much.
 //
 // This is the closed form of the engine's per-client-frame lerpFrame state machine
-// (md3-format.md (e), "Stateless equivalent"), in milliseconds like the engine:
+// (docs/md3-format.md §clock), in milliseconds like the engine:
 //   A = t_start + initialLerp;  for t >= A, e = (t - A)·speed, k = floor(e / frameLerp) + 1,
 //   frame_b = seq(k), frame_a = seq(k-1), alpha = (e - (k-1)·frameLerp) / frameLerp,
 // where seq(n) applies the engine's loop / hold / reverse rule to frame offset n. During

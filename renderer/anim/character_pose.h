@@ -1,8 +1,8 @@
 // renderer/anim/character_pose.h — a character's parts placed on each other's tags at one instant.
 //
-// Chain (md3-format.md (d)): lower at the character origin; upper on lower's tag_torso (lerped with
-// the legs frames); head on upper's tag_head (lerped with the torso frames); weapon on upper's
-// tag_weapon; barrel on the weapon's tag_barrel. Tags are lerped, row-normalised and
+// Chain (docs/md3-format.md §assembly): lower at the character origin; upper on lower's tag_torso
+// (lerped with the legs frames); head on upper's tag_head (lerped with the torso frames); weapon on
+// upper's tag_weapon; barrel on the weapon's tag_barrel. Tags are lerped, row-normalised and
 // re-orthonormalised, so scaled tags never scale a part. All orientations are in the character's
 // local Quake space (X forward, Y left, Z up, Quake units, origin = entity origin 24 units above
 // the floor). CharacterPlacement maps that space to world space.

@@ -31,7 +31,7 @@ TEST(CliExport, SergeiRunningWritesAGlbThatReadsBackWithExpectedCountsAndBounds)
         EXPECT_EQ(p.normals.size(), p.positions.size());
         EXPECT_EQ(p.uvs.size(), p.positions.size());
     }
-    // sergei: lower 533 + upper 954 + head 590 vertices; 794 + 1220 + 538 triangles (md3-format.md (h)).
+    // sergei: lower 533 + upper 954 + head 590 vertices; 794 + 1220 + 538 triangles (docs/md3-format.md §corpus).
     EXPECT_EQ(verts, 2077u);
     EXPECT_EQ(tris, 2552u);
     // Y-up metres, feet near the floor (the entity origin is 24 units above it), about 1.4 m tall.

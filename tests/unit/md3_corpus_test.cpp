@@ -1,6 +1,6 @@
 // Real-data tests: every player MD3 in the installed pak2-players.pk3 and pak2-players-mature.pk3
 // (read directly with libzip; the VFS module is developed separately) loads without error, has the
-// counts of md3-format.md (h), and triggers exactly the documented normal fix-ups.
+// counts of docs/md3-format.md §corpus, and triggers exactly the documented normal fix-ups (§quirks).
 #include <gtest/gtest.h>
 #include <zip.h>
 
@@ -92,7 +92,7 @@ TEST(Md3Corpus, EveryPlayerMd3LoadsWithoutError) {
 
 TEST(Md3Corpus, Lod0CountsMatchTheFormatNotes) {
     MD3R_REQUIRE_BASEOA();
-    // md3-format.md (h): frames / surfaces / verts / tris of lower, upper, head.
+    // docs/md3-format.md §corpus: frames / surfaces / verts / tris of lower, upper, head.
     const std::map<std::string, std::array<Counts, 3>> table = {
         {"angelyss", {{{287, 4, 1904, 2566}, {278, 0, 0, 0}, {1, 3, 382, 518}}}},
         {"arachna", {{{263, 1, 876, 1326}, {171, 4, 1168, 1694}, {1, 3, 314, 486}}}},
@@ -205,7 +205,7 @@ TEST(Md3Corpus, ScaledTagsAreReportedAndNormalisedAtEvaluation) {
     MD3R_REQUIRE_BASEOA();
     int files = 0;
     for (const auto& [path, l] : loaded_models()) files += l.diag.contains("axis scaled");
-    EXPECT_EQ(files, 36);  // md3-format.md (h) quirk 5: 36 player files
+    EXPECT_EQ(files, 36);  // docs/md3-format.md §quirk.scaled-tags: 36 player files
     const Md3Model& m = get("sergei", "upper").model;
     const Md3Tag* a = m.find_tag(10, "tag_weapon");
     const Md3Tag* b = m.find_tag(11, "tag_weapon");

@@ -1,5 +1,5 @@
 // Tests for loaders/md3/normal_table: the three decoders against their analytic formulas, their
-// mutual angular differences (md3-format.md (b)), and the id encoder of the test builder.
+// mutual angular differences (docs/md3-format.md §normals), and the id encoder of the test builder.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -72,7 +72,7 @@ TEST(NormalTable, EngineEmulatesIoq3SineTable) {
         SCOPED_TRACE(code);
         expect_vec_near(decode_normal(static_cast<uint16_t>(code), NormalDecode::Engine), engine(code >> 8, code & 0xff), 1e-6f);
     }
-    // Not exactly unit: |n| spans about 0.99746 .. 1.00124 (md3-format.md (b)).
+    // Not exactly unit: |n| spans about 0.99746 .. 1.00124 (docs/md3-format.md §normals).
     float lo = 2, hi = 0;
     for (int lat = 0; lat < 256; ++lat)
         for (int lng = 0; lng <= 128; ++lng) {

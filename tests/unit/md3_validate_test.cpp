@@ -1,4 +1,4 @@
-// Tests for the fatal checks of read_md3 (md3-format.md (i) items 1-10): each corrupted field gives
+// Tests for the fatal checks of read_md3 (docs/md3-format.md §checks): each corrupted field gives
 // the exact message at the exact byte offset, and nothing crashes, loops or over-allocates.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Real-data tests for loaders/q3 over the installed OpenArena paks: every animation.cfg, every
-// .skin and every shader script parses, with the corpus facts of md3-format.md (e), (f), (g).
+// .skin and every shader script parses, with the corpus facts of docs/md3-format.md §quirks.
 #include <gtest/gtest.h>
 
 #include <map>
@@ -83,7 +83,7 @@ TEST(Q3RealData, EveryPlayerAnimationCfgParsesWith25RecordsAndKnownSkips) {
             EXPECT_EQ(d.warning_count(), 0u) << p;
         }
         skips[p] = set->legs_skip;
-        // With the skip applied every range fits in its MD3 (md3-format.md (e)).
+        // With the skip applied every range fits in its MD3 (docs/md3-format.md §animcfg.skip).
         int lower = md3_frames(vfs, files->lower), upper = md3_frames(vfs, files->upper);
         ASSERT_GT(lower, 0) << files->lower;
         ASSERT_GT(upper, 0) << files->upper;

@@ -40,7 +40,7 @@ TEST(VfsBaseoa, FindsSergeiLowerInAnyCase) {
 TEST(VfsBaseoa, ResolvesTexturesWithCaseAndExtensionFallback) {
     MD3R_REQUIRE_BASEOA();
     const Vfs& vfs = baseoa();
-    // Skins name torsoblue.tga; the archive stores TorsoBlue.tga (see md3-format.md (f)).
+    // Skins name torsoblue.tga; the archive stores TorsoBlue.tga (docs/md3-format.md §quirk.texture-case).
     auto t = vfs.resolve_image("models/players/arachna/torsoblue.tga");
     ASSERT_TRUE(t.has_value());
     EXPECT_EQ(*t, "models/players/arachna/TorsoBlue.tga");
@@ -73,7 +73,7 @@ TEST(VfsBaseoa, ListsShaderScriptsAndPlayerFolders) {
 TEST(VfsBaseoa, Patch088OverridesEarlierPaks) {
     MD3R_REQUIRE_BASEOA();
     const Vfs& vfs = baseoa();
-    // gargoyle is in pak2-players.pk3 and again in pak6-patch088.pk3 (md3-format.md: decisions);
+    // gargoyle is in pak2-players.pk3 and again in pak6-patch088.pk3 (docs/md3-format.md §quirk.patch-override);
     // angelyss' shader script is in pak2-players, pak6-patch085 and pak6-patch088.
     EXPECT_EQ(vfs.describe("models/players/gargoyle/head.md3"), "pak6-patch088.pk3:models/players/gargoyle/head.md3");
     EXPECT_EQ(vfs.describe("scripts/player_angelyss.shader"), "pak6-patch088.pk3:scripts/player_angelyss.shader");
