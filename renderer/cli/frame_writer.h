@@ -5,7 +5,7 @@
 #include <filesystem>
 
 #include "loaders/base/expected.h"
-#include "renderer/output/frame_image.h"
+#include "renderer/core/frame_image.h"
 
 namespace md3r::cli {
 

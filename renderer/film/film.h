@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "loaders/base/math.h"
-#include "renderer/output/frame_image.h"
+#include "renderer/core/frame_image.h"
 
 namespace md3r {
 

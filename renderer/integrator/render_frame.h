@@ -2,8 +2,8 @@
 #pragma once
 
 #include "loaders/base/expected.h"
+#include "renderer/core/frame_image.h"
 #include "renderer/integrator/render_scene.h"
-#include "renderer/output/frame_image.h"
 
 namespace md3r {
 

@@ -8,7 +8,7 @@
 
 #include "loaders/base/expected.h"
 #include "loaders/base/math.h"
-#include "renderer/output/frame_image.h"
+#include "renderer/core/frame_image.h"
 
 namespace md3r {
 

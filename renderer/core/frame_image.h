@@ -1,5 +1,6 @@
-// renderer/output/frame_image.h — one finished frame as named channels + metadata, the hand-off
-// from the film to the writers (EXR via OpenEXR, previews via OIIO). No rendering code here.
+// renderer/core/frame_image.h — one finished frame as named channels + metadata: plain data that
+// the film produces (renderer/film) and the writers consume (renderer/output: EXR via OpenEXR,
+// previews via OIIO). It lives in core so neither of those modules depends on the other.
 #pragma once
 
 #include <map>
