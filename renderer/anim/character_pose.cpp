@@ -1,8 +1,6 @@
 // renderer/anim/character_pose.cpp — tag chain composition (see character_pose.h).
 #include "renderer/anim/character_pose.h"
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include "loaders/md3/tag_lerp.h"
 
 namespace md3r {

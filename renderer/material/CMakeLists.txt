@@ -10,5 +10,5 @@ add_custom_command(OUTPUT ${_tables}
   DEPENDS make_ggx_energy_tables
   COMMENT "Integrating the GGX energy tables")
 file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-md3r_add_module(md3r_material SOURCES ${_sources} ${_tables} DEPS md3r_core md3r_texture)
+md3r_add_module(md3r_material SOURCES ${_sources} ${_tables} DEPS md3r_base md3r_core md3r_texture)
 target_include_directories(md3r_material PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
