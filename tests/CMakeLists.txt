@@ -89,3 +89,8 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME docs.md3_format_citations
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/md3_format_citations.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.md3_format_citations PROPERTIES LABELS docs TIMEOUT 60)
+# Every #include of another module is a direct DEPS of the including module and every DEPS is
+# included; third-party headers only in the modules that declare them; the layering rules hold.
+add_test(NAME docs.include_graph
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/include_graph.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.include_graph PROPERTIES LABELS docs TIMEOUT 60)
