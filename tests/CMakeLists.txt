@@ -94,3 +94,8 @@ set_tests_properties(docs.md3_format_citations PROPERTIES LABELS docs TIMEOUT 60
 add_test(NAME docs.include_graph
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/include_graph.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.include_graph PROPERTIES LABELS docs TIMEOUT 60)
+# docs/architecture.md's module table lists exactly the module folders, with their CMake DEPS and
+# included third-party libraries, and its library table gives each library's true homes.
+add_test(NAME docs.architecture_doc
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/architecture_doc.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.architecture_doc PROPERTIES LABELS docs TIMEOUT 60)
