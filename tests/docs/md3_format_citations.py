@@ -9,7 +9,9 @@ name at least one section after the file name, on the same line. Fails when
   * a citing line names no § section at all, or names the file without its docs/ folder;
   * a "§<id>" anywhere in the code folders or on a citing line, or a cross-reference inside the reference itself, names an
     id that is not a heading;
-  * fewer than MIN_CITATIONS citations are found (the code comments were dropped rather than fixed).
+  * fewer than MIN_CITATIONS citations are found (the code comments were dropped rather than fixed);
+  * the reference names a test (`Suite.Name`, how its quirk entries pin each behaviour) that no
+    TEST/TEST_F/TEST_P under tests/ defines.
 Usage: md3_format_citations.py <repo root>. Python 3 standard library only.
 """
 import pathlib
@@ -25,6 +27,8 @@ MIN_CITATIONS = 20
 
 HEADING_RE = re.compile(r"^#{2,6}\s+§([a-z0-9]+(?:[.-][a-z0-9]+)*)\b")
 SECTION_RE = re.compile(r"§([a-z0-9]+(?:[.-][a-z0-9]+)*)")
+TEST_REF_RE = re.compile(r"`([A-Z][A-Za-z0-9]*)\.([A-Z][A-Za-z0-9_]*)`")
+TEST_DEF_RE = re.compile(r"\bTEST(?:_F|_P)?\(\s*([A-Za-z0-9_]+)\s*,\s*([A-Za-z0-9_]+)\s*\)")
 FULL_RE = re.compile(r"(?<![A-Za-z0-9_/.-])docs/md3-format\.md")
 
 
@@ -62,6 +66,19 @@ def main(argv):
             if sid not in ids:
                 problems.append(f"{DOC}:{n}: refers to §{sid}, which is not a section heading")
 
+    # Tests the reference names must exist.
+    defined = set()
+    for f in (root / "tests").rglob("*.cpp"):
+        defined.update(TEST_DEF_RE.findall(f.read_text(errors="replace")))
+    named = 0
+    for n, line in enumerate(doc_text.splitlines(), 1):
+        for suite, name in TEST_REF_RE.findall(line):
+            named += 1
+            if (suite, name) not in defined:
+                problems.append(f"{DOC}:{n}: names test {suite}.{name}, which no TEST under tests/ defines")
+    if named == 0:
+        problems.append(f"{DOC}: names no tests (each quirk should name the test that pins it)")
+
     citations = 0
     for top in SCAN:
         for f in sorted((root / top).rglob("*")):
@@ -84,7 +101,8 @@ def main(argv):
                     problems.append(f"{where}: cites {DOC} without a §section on the same line")
     for p in problems:
         print(p)
-    print(f"{DOC}: {len(ids)} sections, {citations} citations checked, {len(problems)} problem(s)")
+    print(f"{DOC}: {len(ids)} sections, {citations} citations and {named} test names checked, "
+          f"{len(problems)} problem(s)")
     if citations < MIN_CITATIONS:
         print(f"expected at least {MIN_CITATIONS} citations of {DOC}")
         return 1
