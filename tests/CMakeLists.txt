@@ -81,3 +81,21 @@ set_tests_properties(docs.limits_tests_exist PROPERTIES LABELS docs TIMEOUT 60)
 # docs/material.md must name only tests that exist.
 add_test(NAME docs.material_tests_exist COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/material_tests_exist.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.material_tests_exist PROPERTIES LABELS docs TIMEOUT 60)
+
+# Python checks of the documents against the code (standard library only; python3 is in
+# scripts/packages.txt).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# Every code comment that cites the MD3 format reference names a section heading that exists there.
+add_test(NAME docs.md3_format_citations
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/md3_format_citations.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.md3_format_citations PROPERTIES LABELS docs TIMEOUT 60)
+# Every #include of another module is a direct DEPS of the including module and every DEPS is
+# included; third-party headers only in the modules that declare them; the layering rules hold.
+add_test(NAME docs.include_graph
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/include_graph.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.include_graph PROPERTIES LABELS docs TIMEOUT 60)
+# docs/architecture.md's module table lists exactly the module folders, with their CMake DEPS and
+# included third-party libraries, and its library table gives each library's true homes.
+add_test(NAME docs.architecture_doc
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/architecture_doc.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.architecture_doc PROPERTIES LABELS docs TIMEOUT 60)
