@@ -94,6 +94,10 @@ void parse_light(TableReader& r, SceneLight& out) {
             break;
         }
     }
+    r.get_bool("camera", out.camera);
+    r.get_bool("shadow", out.shadow);
+    r.get_bool("diffuse", out.diffuse);
+    r.get_bool("specular", out.specular);
     r.finish(why);
 }
 

@@ -181,6 +181,9 @@ struct SceneLight {
     vec3 position{0.0f};
     float radius = 0.0f;
     vec3 u{0.0f}, v{0.0f};  // quad edges
+    // Ray visibility (every light type): seen by camera rays, its light shadowed by occluders,
+    // reflected by the diffuse and by the specular lobes.
+    bool camera = true, shadow = true, diffuse = true, specular = true;
 };
 
 struct SceneProp {

@@ -220,26 +220,30 @@ void add_lights(const SceneDesc& desc, ShotState& state, std::vector<Error>& err
     RenderScene& scene = state.scene();
     for (const SceneLight& l : desc.lights) {
         const vec3 rad = l.color * l.intensity;
+        std::shared_ptr<Light> light;
         switch (l.type) {
             case SceneLightType::Environment:
                 if (l.map) {
                     auto img = read_image_file(*l.map);
                     if (!img) { errors.push_back(located(l.loc, img.error().str())); break; }
-                    scene.lights.push_back(std::make_shared<EnvironmentMap>(*img, l.rotation_deg, l.intensity));
+                    light = std::make_shared<EnvironmentMap>(*img, l.rotation_deg, l.intensity);
                 } else {
-                    scene.lights.push_back(std::make_shared<ConstantEnvironment>(rad));
+                    light = std::make_shared<ConstantEnvironment>(rad);
                 }
                 break;
             case SceneLightType::Sun:
-                scene.lights.push_back(std::make_shared<SunLight>(glm::normalize(l.direction), l.angular_diameter_deg, rad));
+                light = std::make_shared<SunLight>(glm::normalize(l.direction), l.angular_diameter_deg, rad);
                 break;
             case SceneLightType::Sphere:
-                scene.lights.push_back(std::make_shared<SphereLight>(l.position, l.radius, rad));
+                light = std::make_shared<SphereLight>(l.position, l.radius, rad);
                 break;
             case SceneLightType::Quad:
-                scene.lights.push_back(std::make_shared<QuadLight>(l.position, l.u, l.v, rad));
+                light = std::make_shared<QuadLight>(l.position, l.u, l.v, rad);
                 break;
         }
+        if (!light) continue;
+        light->visibility = LightVisibility{l.camera, l.shadow, l.diffuse, l.specular};
+        scene.lights.push_back(std::move(light));
     }
 }
 

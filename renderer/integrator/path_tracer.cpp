@@ -93,12 +93,14 @@ SurfaceResult find_surface(const TraceContext& ctx, Ray ray, int depth, const Pa
     return r;
 }
 
-// Nearest area light along the ray (index, distance), -1 if none. `skip`: a light not to test.
-int nearest_area_light(const LightList& lights, const Ray& ray, float& t_out, int skip = -1) {
+// Nearest area light along the ray (index, distance), -1 if none. `skip`: a light not to test;
+// camera rays pass through lights with visibility.camera off.
+int nearest_area_light(const LightList& lights, const Ray& ray, float& t_out, int skip = -1, bool camera_ray = false) {
     int best = -1;
     float best_t = ray.tmax;
     for (size_t i = 0; i < lights.size(); ++i) {
         if (lights[i]->infinite() || static_cast<int>(i) == skip) continue;
+        if (camera_ray && !lights[i]->visibility.camera) continue;
         Ray r = ray;
         r.tmax = best_t;
         float t;
@@ -175,7 +177,9 @@ DirectSample sample_direct(const TraceContext& ctx, const LightSelector& selecto
     const uint32_t dl = selector.sample_all() ? dim_light(depth, k + LightSelector::kSampleAllMax * j) : db + 2;
     d.ls = d.light->sample_at(sh.p, sh.n, rng.uniform2(dl));
     if (!(d.ls.pdf > 0.0f) || glm::dot(d.ls.wi, sh.ng) <= 0.0f) return d;
-    d.T = transmittance(ctx, offset_ray_origin(sh.p, sh.ng), d.ls.wi, d.ls.dist, time, li, rays);
+    // A light with visibility.shadow off shines through everything: no shadow ray.
+    d.T = d.light->visibility.shadow ? transmittance(ctx, offset_ray_origin(sh.p, sh.ng), d.ls.wi, d.ls.dist, time, li, rays)
+                                     : 1.0f;
     d.valid = true;
     return d;
 }
@@ -220,6 +224,22 @@ void shade_catcher(const TraceContext& ctx, const LightSelector& selector, const
     }
 }
 
+// The part of f(wo, wi) that a light with visibility `vis` reaches (light.diffuse/specular).
+vec3 lobes_reaching(const Bsdf& bsdf, const vec3& wo, const vec3& wi, const LightVisibility& vis) {
+    if (vis.diffuse && vis.specular) return bsdf.eval(wo, wi);
+    const Bsdf::LobeValues v = bsdf.eval_lobes(wo, wi);
+    return (vis.diffuse ? v.diffuse : vec3(0.0f)) + (vis.specular ? v.specular : vec3(0.0f));
+}
+
+// Per channel, the diffuse lobe's share of f(wo, wi) (0 where f is 0).
+vec3 diffuse_share(const Bsdf& bsdf, const vec3& wo, const vec3& wi) {
+    const Bsdf::LobeValues v = bsdf.eval_lobes(wo, wi);
+    const vec3 sum = v.diffuse + v.specular;
+    vec3 share(0.0f);
+    for (int c = 0; c < 3; ++c) share[c] = sum[c] > 0.0f ? v.diffuse[c] / sum[c] : 0.0f;
+    return share;
+}
+
 // Light samples taken at a vertex of this depth (per light, or picks).
 int light_samples_at(const TraceContext& ctx, int depth) {
     return depth == 0 ? std::clamp(ctx.settings->light_samples, 1, kMaxLightSamples) : 1;
@@ -244,11 +264,12 @@ vec3 estimate_direct(const TraceContext& ctx, const LightSelector& selector, con
             const DirectSample d = sample_direct(ctx, selector, sh, depth, k, j, rng, time, rays, mode == Sampling::Bsdf);
             if (!d.valid || d.T <= 0.0f) continue;
             const vec3 wi = frame.to_local(d.ls.wi);
-            const vec3 f = bsdf.eval(wo, wi) * std::max(0.0f, wi.z);
+            const vec3 f = lobes_reaching(bsdf, wo, wi, d.light->visibility) * std::max(0.0f, wi.z);
             if (!(max_component(f * d.ls.radiance) > 0.0f)) continue;
             const float pl = d.ls.pdf * d.prob, count = once ? 1.0f : mf;
-            float w = 1.0f;
-            if (!d.ls.delta && mode == Sampling::Mis) w = power_heuristic(count * pl, bsdf.pdf(wo, wi));
+            float w = 1.0f;  // an unshadowed light is reached by next-event samples alone
+            if (!d.ls.delta && mode == Sampling::Mis && d.light->visibility.shadow)
+                w = power_heuristic(count * pl, bsdf.pdf(wo, wi));
             L += f * d.ls.radiance * (d.T * w / (count * pl));
         }
     return L;
@@ -280,11 +301,12 @@ FilmSample trace_camera_sample(const TraceContext& ctx, const CameraRay& cr, con
     float prev_pdf = 0.0f;   // solid-angle pdf of the BSDF sample that produced `ray`
     vec3 prev_p(0.0f);       // origin of that sample (for light pdfs)
     vec3 prev_n(0.0f, 0.0f, 1.0f);  // its shading normal
+    vec3 prev_diffuse(1.0f);  // diffuse share of that sample's f (only with lobe-limited lights)
 
     // Weight of emission found by BSDF sampling (camera rays: 1).
     auto bsdf_hit_weight = [&](int depth, const Light& light, const vec3& dir) -> float {
         if (depth == 0) return 1.0f;
-        if (light.delta()) return 0.0f;
+        if (light.delta() || !light.visibility.shadow) return 0.0f;  // next-event estimation carries them
         switch (mode) {
             case Sampling::Bsdf: return 1.0f;
             case Sampling::Light: return 0.0f;
@@ -295,9 +317,16 @@ FilmSample trace_camera_sample(const TraceContext& ctx, const CameraRay& cr, con
         }
     };
 
+    // Emission found by BSDF sampling from a light that reaches only some lobes keeps their share.
+    auto lobe_factor = [&](int depth, const Light& light) -> vec3 {
+        const LightVisibility& v = light.visibility;
+        if (depth == 0 || (v.diffuse && v.specular)) return vec3(1.0f);
+        return (v.diffuse ? prev_diffuse : vec3(0.0f)) + (v.specular ? vec3(1.0f) - prev_diffuse : vec3(0.0f));
+    };
+
     for (int depth = 0;; ++depth) {
         float t_light = kInf;
-        const int area = nearest_area_light(lights, ray, t_light);
+        const int area = nearest_area_light(lights, ray, t_light, -1, depth == 0);
         Ray sray = ray;
         sray.tmax = std::min(ray.tmax, t_light);
         const SurfaceResult sr = find_surface(ctx, sray, depth, rng, depth == 0 ? &cr : nullptr, rays);
@@ -306,11 +335,12 @@ FilmSample trace_camera_sample(const TraceContext& ctx, const CameraRay& cr, con
         if (!sr.found) {
             if (area >= 0) {
                 const Light& light = *lights[area];
-                L += beta * light.radiance(ray.dir) * bsdf_hit_weight(depth, light, ray.dir);
+                L += beta * light.radiance(ray.dir) * lobe_factor(depth, light) * bsdf_hit_weight(depth, light, ray.dir);
                 if (depth == 0) out.alpha = 1.0f;
             } else if (!(depth == 0 && ctx.transparent_background)) {
                 for (const auto& lp : lights)
-                    if (lp->infinite()) L += beta * lp->radiance(ray.dir) * bsdf_hit_weight(depth, *lp, ray.dir);
+                    if (lp->infinite() && (depth > 0 || lp->visibility.camera))
+                        L += beta * lp->radiance(ray.dir) * lobe_factor(depth, *lp) * bsdf_hit_weight(depth, *lp, ray.dir);
             }
             break;
         }
@@ -345,6 +375,7 @@ FilmSample trace_camera_sample(const TraceContext& ctx, const CameraRay& cr, con
         const vec3 wi_world = glm::normalize(frame.to_world(bs.wi));
         if (glm::dot(wi_world, sh.ng) <= 0.0f) break;  // below the geometric surface
         beta *= bs.weight;
+        if (ctx.lobe_limited_lights) prev_diffuse = diffuse_share(bsdf, wo, bs.wi);
         if (!(max_component(beta) > 0.0f) || !std::isfinite(beta.r + beta.g + beta.b)) break;  // any channel
         prev_pdf = bs.pdf;
         prev_p = sh.p;

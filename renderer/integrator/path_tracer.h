@@ -24,6 +24,7 @@ struct TraceContext {
     const RenderSettings* settings = nullptr;
     bool all_opaque = true;   // no Translucent material: shadow rays may use Accel::occluded
     bool any_area_light = false;         // shadow rays test the area lights
+    bool lobe_limited_lights = false;    // some light reaches only the diffuse or the specular lobes
     bool transparent_background = false; // camera rays that escape add nothing (transparent film, catcher)
     float diff_scale = 1.0f;  // ray-differential scale (1/sqrt(spp), >= 1/8)
 };

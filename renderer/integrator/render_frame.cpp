@@ -98,6 +98,7 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
     ctx.settings = &settings;
     ctx.all_opaque = materials_all_opaque(local);
     ctx.any_area_light = any_area_light(local);
+    for (const auto& l : local.lights) ctx.lobe_limited_lights |= !l->visibility.diffuse || !l->visibility.specular;
     // A shadow catcher's frame is a premultiplied layer for a plate: the background is empty.
     ctx.transparent_background = settings.transparent_film || any_shadow_catcher(local);
     ctx.diff_scale = std::max(0.125f, 1.0f / std::sqrt(static_cast<float>(settings.spp)));

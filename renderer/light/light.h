@@ -23,9 +23,18 @@ struct LightSample {
     bool delta = false;
 };
 
+// Which rays and lobes a light reaches (the scene's light.camera/shadow/diffuse/specular).
+struct LightVisibility {
+    bool camera = true;    // camera rays see it (false: they pass through / miss it)
+    bool shadow = true;    // occluders block it (false: shadow rays towards it are not traced)
+    bool diffuse = true;   // the diffuse lobe reflects it
+    bool specular = true;  // the specular lobes (single- and multiple-scatter GGX) reflect it
+};
+
 class Light {
 public:
     virtual ~Light() = default;
+    LightVisibility visibility;
     virtual LightSample sample(const vec3& p, vec2 u) const = 0;
     // Solid-angle density with which sample() would produce wi from p (0 for delta lights).
     virtual float pdf(const vec3& p, const vec3& wi) const = 0;

@@ -74,15 +74,26 @@ vec3 Bsdf::eval(const vec3& wo, const vec3& wi) const {
 }
 
 vec3 Bsdf::eval(const Energy& eo, const vec3& wo, const vec3& wi) const {
+    const LobeValues v = eval_lobes(eo, wo, wi);
+    return v.diffuse + v.specular;
+}
+
+Bsdf::LobeValues Bsdf::eval_lobes(const vec3& wo, const vec3& wi) const {
+    if (wo.z <= 0.0f || wi.z <= 0.0f) return {};
+    return eval_lobes(energy(wo.z), wo, wi);
+}
+
+Bsdf::LobeValues Bsdf::eval_lobes(const Energy& eo, const vec3& wo, const vec3& wi) const {
     const Energy ei = energy(wi.z);
-    vec3 f = diffuse_ * (diffuse_norm_ * eo.diffuse * ei.diffuse);
+    LobeValues v;
+    v.diffuse = diffuse_ * (diffuse_norm_ * eo.diffuse * ei.diffuse);
     if (specular_on()) {
         const vec3 h = glm::normalize(wo + wi);
         const float d = ggx_d(h, alpha_);
         const float g = ggx_g1(wo, alpha_) * ggx_g1(wi, alpha_);
-        f += vec3(d * g * fresnel(glm::dot(wo, h)) / (4.0f * wo.z * wi.z) + ms_k_ * eo.ms * ei.ms);
+        v.specular = vec3(d * g * fresnel(glm::dot(wo, h)) / (4.0f * wo.z * wi.z) + ms_k_ * eo.ms * ei.ms);
     }
-    return f;
+    return v;
 }
 
 float Bsdf::pdf(const vec3& wo, const vec3& wi) const {

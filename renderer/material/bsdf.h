@@ -31,6 +31,12 @@ public:
     Bsdf(const vec3& diffuse_albedo, float f0, float roughness);
 
     vec3 eval(const vec3& wo, const vec3& wi) const;
+    // eval() split into the diffuse term and the specular (single + multiple scatter) terms; they
+    // sum to eval() exactly. For lights that reach only one kind of lobe (light.diffuse/specular).
+    struct LobeValues {
+        vec3 diffuse{0.0f}, specular{0.0f};
+    };
+    LobeValues eval_lobes(const vec3& wo, const vec3& wi) const;
     float pdf(const vec3& wo, const vec3& wi) const;
     // u: three uniforms (lobe choice, 2D direction).
     BsdfSample sample(const vec3& wo, const vec3& u) const;
@@ -61,6 +67,7 @@ private:
     Lobes lobes(const Energy& eo) const;
     // eval / pdf with the wo-dependent terms already looked up (both directions above the surface).
     vec3 eval(const Energy& eo, const vec3& wo, const vec3& wi) const;
+    LobeValues eval_lobes(const Energy& eo, const vec3& wo, const vec3& wi) const;
     float pdf(const Lobes& l, const vec3& wo, const vec3& wi) const;
 };
 
