@@ -109,6 +109,7 @@ run_one() {
   local leaks=1
   [ "$n" = image ] && { extra+=("-detect_leaks=0"); leaks=0; }
   [ -d "$root/tests/fuzz/seeds/$n" ] && extra+=("$root/tests/fuzz/seeds/$n")
+  [ -d "$root/tests/fuzz/corpus/$n" ] && extra+=("$root/tests/fuzz/corpus/$n")  # seeds + past findings (ctest replays them)
   ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=$leaks:allocator_may_return_null=1}" \
   UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}" \
     "$bdir/tests/fuzz/fuzz_$n" -max_total_time="$secs" -rss_limit_mb=2048 -timeout="${MD3R_FUZZ_TIMEOUT:-10}" -max_len="$(max_len "$n")" \

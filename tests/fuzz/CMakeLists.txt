@@ -44,7 +44,5 @@ foreach(f ${_fuzzers})
   add_dependencies(md3r_fuzzers fuzz_${f})
 endforeach()
 
-# The unit-test fixtures (MD3 builder, zip builder, hand-made TGAs, the crate GLB) written as seeds by scripts/fuzz.sh.
-add_executable(make_fuzz_seeds ${CMAKE_CURRENT_SOURCE_DIR}/make_fuzz_seeds.cpp)
-target_link_libraries(make_fuzz_seeds PRIVATE md3r_test_support)
+# make_fuzz_seeds (the unit-test fixtures as seeds) is defined in replay.cmake, for every build.
 add_dependencies(md3r_fuzzers make_fuzz_seeds)
