@@ -231,21 +231,22 @@ int run_batch(const BatchOptions& opt, const FrameRenderProgressFn& render) {
             report_progress();
         }
     };
+    // The stats sidecar next to the EXR; an error names the sidecar's final path and the OS reason.
     auto write_sidecar = [&](const std::vector<fs::path>& outs, int frame, double secs, const FrameJobResult& r, int status,
-                             const std::string& msg) {
-        if (!opt.stats_sidecar || outs.empty()) return;
+                             const std::string& msg) -> Expected<void> {
+        if (!opt.stats_sidecar || outs.empty()) return {};
         fs::path side = outs[0];
         side += ".json";
         const std::string text = frame_stats_json(frame, secs, r, peak_rss_mb(), host, status, msg);
-        auto w = write_file_atomic(side, [&](const fs::path& tmp) -> Expected<void> {
+        return write_file_atomic(side, [&](const fs::path& tmp) -> Expected<void> {
+            const SourceLoc loc{side.string()};
             FILE* f = std::fopen(tmp.c_str(), "wb");
-            if (!f) return fail(Error::os(SourceLoc{tmp.string()}, "cannot open", errno));
+            if (!f) return fail(Error::os(loc, "cannot open " + tmp.string(), errno));
             const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
             const int write_errno = ok ? 0 : errno;
-            if (std::fclose(f) != 0 || !ok) return fail(Error::os(SourceLoc{tmp.string()}, "write failed", write_errno ? write_errno : errno));
+            if (std::fclose(f) != 0 || !ok) return fail(Error::os(loc, "write failed", write_errno ? write_errno : errno));
             return {};
         });
-        if (!w) err << "md3render: frame " << frame << ": stats sidecar: " << w.error().str() << std::endl;
     };
 
     report_progress();
@@ -319,9 +320,21 @@ int run_batch(const BatchOptions& opt, const FrameRenderProgressFn& render) {
         bar_label.clear();
         clear_bar();
         if (r) {
-            FrameJobResult res = *r;
+            FrameJobResult& res = *r;
             if (res.mrays_per_s <= 0.0 && res.rays > 0 && (res.seconds > 0 || secs > 0))
                 res.mrays_per_s = static_cast<double>(res.rays) / 1e6 / (res.seconds > 0 ? res.seconds : secs);
+            // A frame is its outputs plus its stats: when the sidecar cannot be written (disk full), the
+            // outputs are removed and the frame fails with the sidecar's error, so --resume redoes it.
+            if (auto side = write_sidecar(outs, frame, secs, res, 0, {}); !side) {
+                std::error_code ignore;
+                for (const auto& p : outs) fs::remove(p, ignore);
+                Error e = side.error();
+                e.message = "stats sidecar: " + e.message + " (the frame's outputs were removed)";
+                r = fail(std::move(e));
+            }
+        }
+        if (r) {
+            const FrameJobResult& res = *r;
             render_secs += res.seconds > 0 ? res.seconds : secs;
             rays += res.rays;
             log << "frame " << frame << " end " << fixed(secs, 3) << " s " << fixed(res.mrays_per_s, 2) << " Mrays/s " << count
@@ -334,7 +347,6 @@ int run_batch(const BatchOptions& opt, const FrameRenderProgressFn& render) {
             ++written;
             ++rendered_count;
             work_seconds += secs;
-            write_sidecar(outs, frame, secs, res, 0, {});
         } else if (cancel->load()) {
             err << "md3render: frame " << frame << " abandoned (stop requested): " << r.error().str() << std::endl;
             oc.state = FrameOutcome::State::Cancelled;
@@ -347,7 +359,8 @@ int run_batch(const BatchOptions& opt, const FrameRenderProgressFn& render) {
             oc.error = r.error().str();
             (tr ? transient : hard_failure) = true;
             ++sum.failed;
-            write_sidecar(outs, frame, secs, FrameJobResult{}, tr ? 75 : 1, oc.error);
+            if (auto side = write_sidecar(outs, frame, secs, FrameJobResult{}, tr ? 75 : 1, oc.error); !side)
+                err << "md3render: frame " << frame << ": stats sidecar: " << side.error().str() << std::endl;
         }
         sum.frames.push_back(oc);
         ++done;

@@ -249,6 +249,29 @@ TEST(FarmBatch, WritesAJsonStatsSidecarPerFrame) {
     EXPECT_FALSE(fs::exists(off.dir / "f.0007.exr.json"));
 }
 
+TEST(FarmBatch, AFrameWhoseSidecarCannotBeWrittenFailsAndItsOutputIsRemoved) {
+    // Frame 2's sidecar name is taken by a folder, so its rename fails (a permanent error, exit 1);
+    // the frame must not be left looking complete (EXR without stats) for --resume to skip.
+    Fixture fx("farm_batch_sidecar_fails", {1, 2, 3});
+    fs::create_directories(fx.dir / "f.0002.exr.json" / "x");
+    BatchSummary sum;
+    fx.opt.summary = &sum;
+    EXPECT_EQ(run_batch(fx.opt, fx.writer()), 1);
+    EXPECT_TRUE(fs::exists(fx.out(1)));
+    EXPECT_TRUE(fs::exists(fx.dir / "f.0001.exr.json"));
+    EXPECT_FALSE(fs::exists(fx.out(2)));
+    EXPECT_FALSE(fs::exists(fx.out(3)));  // the batch stops at the failed frame
+    EXPECT_EQ(sum.rendered, 1);
+    EXPECT_EQ(sum.failed, 1);
+    const std::string e = fx.err.str();
+    EXPECT_NE(e.find("frame 2 FAILED: " + (fx.dir / "f.0002.exr.json").string() + ": stats sidecar: cannot rename"),
+              std::string::npos)
+        << e;
+    EXPECT_NE(e.find("(the frame's outputs were removed)"), std::string::npos) << e;
+    for (const auto& ent : fs::directory_iterator(fx.dir))
+        EXPECT_EQ(ent.path().filename().string().find(".tmp."), std::string::npos) << ent.path();
+}
+
 TEST(FarmBatch, CancelFlagStopsAfterTheFrameInFlight) {
     Fixture fx("farm_batch_cancel", {1, 2, 3});
     std::atomic<bool> cancel{false};
