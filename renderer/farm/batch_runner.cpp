@@ -270,7 +270,11 @@ int run_batch(const BatchOptions& opt, const FrameRenderProgressFn& render) {
         count += '/';
         count += std::to_string(total);
         count += ')';
-        if (opt.skip_existing && all_exist(outs)) {
+        // Complete = every output and, when sidecars are written, the sidecar too: a batch killed
+        // between the EXR's rename and its sidecar's redoes that frame rather than skip it unstated.
+        std::vector<fs::path> complete = outs;
+        if (opt.stats_sidecar && !outs.empty()) complete.push_back(fs::path(outs[0]) += ".json");
+        if (opt.skip_existing && all_exist(complete)) {
             clear_bar();
             log << "frame " << frame << " skipped, exists " << count << ": " << main_out << std::endl;
             oc.state = FrameOutcome::State::Skipped;

@@ -71,7 +71,7 @@ struct BatchSummary {
 struct BatchOptions {
     std::vector<int> frames;                                             // in render order
     std::function<std::vector<std::filesystem::path>(int)> outputs_of;  // final files of a frame; [0] is the EXR
-    bool skip_existing = false;          // --skip-existing / --resume: skip frames whose outputs all exist
+    bool skip_existing = false;          // --skip-existing / --resume: skip frames whose outputs (and sidecar, if written) all exist
     std::optional<bool> progress_lines;  // "Progress: NN%" + "ALF_PROGRESS NN%"; default: stdout is not a TTY
     std::optional<bool> progress_bar;    // '\r' bar on the log stream; default: stdout is a TTY
     std::ostream* log = nullptr;         // per-frame lines, progress, summary (default std::cout); flushed per line

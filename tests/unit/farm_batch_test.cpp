@@ -137,8 +137,10 @@ TEST(FarmBatch, TerminalBarShowsTheFrameInFlightAndEtas) {
 
 TEST(FarmBatch, SkipExistingRendersOnlyMissingFrames) {
     Fixture fx("farm_batch_skip", {1, 2, 3, 4});
-    std::ofstream(fx.out(2)) << "old";
-    std::ofstream(fx.out(4)) << "old";
+    for (int f : {2, 4}) {  // complete frames: the output and its stats sidecar
+        std::ofstream(fx.out(f)) << "old";
+        std::ofstream(fs::path(fx.out(f)) += ".json") << "{}";
+    }
     fx.opt.skip_existing = true;
     EXPECT_EQ(run_batch(fx.opt, fx.writer()), 0);
     EXPECT_EQ(fx.rendered, (std::vector<int>{1, 3}));
@@ -270,6 +272,28 @@ TEST(FarmBatch, AFrameWhoseSidecarCannotBeWrittenFailsAndItsOutputIsRemoved) {
     EXPECT_NE(e.find("(the frame's outputs were removed)"), std::string::npos) << e;
     for (const auto& ent : fs::directory_iterator(fx.dir))
         EXPECT_EQ(ent.path().filename().string().find(".tmp."), std::string::npos) << ent.path();
+}
+
+TEST(FarmBatch, ResumeRedoesAFrameWhoseSidecarIsMissing) {
+    // A batch killed between a frame's EXR rename and its sidecar's (found by farm.soak): the frame
+    // is not complete, so --resume renders it again instead of skipping it without stats.
+    Fixture fx("farm_batch_resume_nosidecar", {1, 2});
+    ASSERT_EQ(run_batch(fx.opt, fx.writer()), 0);
+    fs::remove(fx.dir / "f.0002.exr.json");
+    fx.rendered.clear();
+    fx.opt.skip_existing = true;
+    BatchSummary sum;
+    fx.opt.summary = &sum;
+    EXPECT_EQ(run_batch(fx.opt, fx.writer()), 0);
+    EXPECT_EQ(fx.rendered, (std::vector<int>{2}));
+    EXPECT_EQ(sum.skipped, 1);
+    EXPECT_TRUE(fs::exists(fx.dir / "f.0002.exr.json"));
+    // Without sidecars, the outputs alone decide.
+    fs::remove(fx.dir / "f.0002.exr.json");
+    fx.rendered.clear();
+    fx.opt.stats_sidecar = false;
+    EXPECT_EQ(run_batch(fx.opt, fx.writer()), 0);
+    EXPECT_TRUE(fx.rendered.empty());
 }
 
 TEST(FarmBatch, CancelFlagStopsAfterTheFrameInFlight) {
