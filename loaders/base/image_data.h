@@ -14,6 +14,7 @@ struct ImageRGBA {
     int height = 0;
     std::vector<float> pixels;  // 4 * width * height
     std::string name;           // for messages
+    size_t nonfinite_values = 0;  // NaN/Inf channel values the decoder replaced (colour by 0, alpha by 1)
 
     bool empty() const { return width <= 0 || height <= 0; }
     float* at(int x, int y) { return pixels.data() + 4 * (static_cast<size_t>(y) * width + x); }

@@ -13,6 +13,7 @@
 #include <tiny_gltf.h>
 
 #include "loaders/gltf/gltf_accessor.h"
+#include "loaders/gltf/gltf_finite.h"
 #include "loaders/gltf/gltf_prescan.h"
 #include "loaders/gltf/gltf_sandbox_fs.h"
 #include "loaders/gltf/gltf_transform.h"
@@ -287,7 +288,11 @@ struct Converter {
             } else if (p.material >= 0) {
                 diag.warn(loc, "'" + who + "': material " + std::to_string(p.material) + " does not exist");
             }
+            if (auto fin = refuse_nonfinite_positions(g, who, loc, ""); !fin) return fail(fin.error());
+            sanitize_normals_and_uvs(g, who, loc, diag);
             bake_transform(g, world);
+            if (auto fin = refuse_nonfinite_positions(g, who, loc, " after its node transform"); !fin)
+                return fail(fin.error());
             vertices += nv;
             triangles += g.indices.size() / 3;
             out.primitives.push_back(std::move(g));

@@ -131,8 +131,12 @@ Expected<ImageRGBA> decode_with(OIIO::ImageInput& in, const std::string& name, c
     const bool use_lut = convert && spec.format.basetype == OIIO::TypeDesc::UINT8;
     if (use_lut)
         for (int i = 0; i < 256; ++i) lut[i] = srgb_to_linear(static_cast<float>(i) / 255.0f);
+    size_t nonfinite = 0;
     auto decode = [&](float v) {
-        if (!std::isfinite(v)) v = 0.0f;
+        if (!std::isfinite(v)) {
+            v = 0.0f;
+            ++nonfinite;
+        }
         if (!convert) return v;
         if (use_lut) {
             const int q = static_cast<int>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
@@ -162,9 +166,11 @@ Expected<ImageRGBA> decode_with(OIIO::ImageInput& in, const std::string& name, c
             d[1] = rgb[1];
             d[2] = rgb[2];
             float a = alpha >= 0 ? s[alpha] : 1.0f;
+            nonfinite += !std::isfinite(a);
             d[3] = std::isfinite(a) ? std::clamp(a, 0.0f, 1.0f) : 1.0f;
         }
     }
+    img.nonfinite_values = nonfinite;
     return img;
 }
 

@@ -59,6 +59,13 @@ std::optional<SceneTarget> parse_target(const toml::node& n, const std::string& 
 
 namespace {
 
+// A point target at the camera position leaves no view direction (zero length): refused, located.
+void check_aim(const vec3& position, const SceneTarget& t, const std::string& what, ParseCtx& ctx) {
+    if (t.kind != SceneTarget::Kind::Point || glm::length(t.point - position) > 1e-6f) return;
+    ctx.error(t.loc, what + " equals the camera position, so the view direction has zero length; "
+                            "move the camera or the point it looks at");
+}
+
 void parse_key(TableReader& r, const SceneDesc& scene, SceneCameraKey& k) {
     ParseCtx& ctx = r.ctx();
     k.loc = r.loc();
@@ -67,7 +74,10 @@ void parse_key(TableReader& r, const SceneDesc& scene, SceneCameraKey& k) {
     r.require("position");
     r.get_vec3("position", k.position, between(-1e7, 1e7));
     if (r.require("look_at"))
-        if (auto t = parse_target(*r.take("look_at"), "camera.key.look_at", scene, ctx)) k.look_at = *t;
+        if (auto t = parse_target(*r.take("look_at"), "camera.key.look_at", scene, ctx)) {
+            k.look_at = *t;
+            check_aim(k.position, k.look_at, "camera.key.look_at", ctx);
+        }
     float v = 0.0f;
     if (r.get_float("fov", v, {0.0, 180.0, false, false})) k.fov_deg = v;
     if (r.get_float("focus_distance", v, at_least(0))) k.focus_distance = v;
@@ -177,7 +187,10 @@ void parse_camera(TableReader& r, const SceneDesc& scene, SceneCamera& out) {
         if (!r.has("position")) ctx.error(r.key_loc("look_at"), "camera.look_at is given without camera.position");
         r.get_vec3("position", out.position, between(-1e7, 1e7));
         if (const toml::node* n = r.take("look_at"))
-            if (auto t = parse_target(*n, "camera.look_at", scene, ctx)) out.look_at = *t;
+            if (auto t = parse_target(*n, "camera.look_at", scene, ctx)) {
+                out.look_at = *t;
+                if (r.has("position")) check_aim(out.position, out.look_at, "camera.look_at", ctx);
+            }
     } else if (has_keys) {
         out.mode = SceneCameraMode::Keys;
         r.get_enum("interpolation", out.interpolation,

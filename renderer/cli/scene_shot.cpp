@@ -136,6 +136,7 @@ void add_props(const SceneDesc& desc, ShotState& state, std::vector<Error>& erro
     for (const SceneProp& p : desc.props) {
         Diagnostics d;
         auto g = read_gltf(p.file, GltfLimits{}, d);
+        state.diagnostics().append(d);  // the prop's warnings (skipped primitives, dropped normals, ...)
         if (!g) { errors.push_back(located(p.loc, g.error().str())); continue; }
         const mat4 m = prop_matrix(p);
         const mat3 nm = glm::transpose(glm::inverse(mat3(m)));
@@ -225,6 +226,10 @@ void add_lights(const SceneDesc& desc, ShotState& state, std::vector<Error>& err
                 if (l.map) {
                     auto img = read_image_file(*l.map);
                     if (!img) { errors.push_back(located(l.loc, img.error().str())); break; }
+                    if (img->nonfinite_values > 0)
+                        state.diagnostics().warn(SourceLoc{l.map->string()},
+                                                 "environment map: " + std::to_string(img->nonfinite_values) +
+                                                     " NaN/Inf channel values are treated as 0 (black)");
                     scene.lights.push_back(std::make_shared<EnvironmentMap>(*img, l.rotation_deg, l.intensity));
                 } else {
                     scene.lights.push_back(std::make_shared<ConstantEnvironment>(rad));
