@@ -102,7 +102,7 @@ Expected<std::string_view> glb_json_chunk(std::span<const unsigned char> bytes, 
 }
 
 struct Converter {
-    const tinygltf::Model& m;
+    tinygltf::Model& m;  // images are moved out of it one by one
     const GltfLimits& limits;
     Diagnostics& diag;
     SourceLoc loc;
@@ -113,7 +113,7 @@ struct Converter {
     void convert_images() {
         image_map.assign(m.images.size(), -1);
         for (size_t i = 0; i < m.images.size(); ++i) {
-            const tinygltf::Image& im = m.images[i];
+            tinygltf::Image& im = m.images[i];
             if (im.image.empty()) {
                 diag.warn(loc, "image " + std::to_string(i) + " ('" + (im.uri.empty() ? im.name : im.uri) +
                                    "') could not be loaded; materials using it are untextured");
@@ -125,6 +125,7 @@ struct Converter {
             if (g.mime_type.empty()) g.mime_type = im.mimeType;
             g.encoded.resize(im.image.size());
             std::memcpy(g.encoded.data(), im.image.data(), im.image.size());
+            std::vector<unsigned char>().swap(im.image);  // so the images are not all held twice
             image_map[i] = int(out.images.size());
             out.images.push_back(std::move(g));
         }

@@ -1,3 +1,3 @@
 # renderer/output — see the header comments of the files in this folder for what the module owns.
 file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-md3r_add_module(md3r_output SOURCES ${_sources} DEPS md3r_core OpenEXR::OpenEXR OpenImageIO::OpenImageIO)
+md3r_add_module(md3r_output SOURCES ${_sources} DEPS md3r_core md3r_image OpenEXR::OpenEXR OpenImageIO::OpenImageIO)

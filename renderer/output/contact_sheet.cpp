@@ -1,16 +1,17 @@
-// renderer/output/contact_sheet.cpp — reading frames (OIIO for 8-bit, read_exr for EXR), box-filtered
-// thumbnails, grid layout and a tiny 3x5 digit font for the labels.
+// renderer/output/contact_sheet.cpp — reading frames (the image loader for 8-bit files, read_exr for
+// EXR), one at a time, box-filtered thumbnails, grid layout and a tiny 3x5 digit font for the labels.
 #include <OpenImageIO/Imath.h>  // must precede other OIIO headers
 
 #include "renderer/output/contact_sheet.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstdint>
 #include <optional>
 #include <string>
 
+#include "loaders/image/image_reader.h"
 #include "renderer/output/exr_writer.h"
 #include "renderer/output/preview_writer.h"
 
@@ -20,6 +21,9 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr int kMaxInputSide = 16384;
+// 8-bit frames: at most an 8K UHD frame's pixels (the renderer's own limit), so one frame being read
+// takes at most about 1.2 GB (the loader's float RGBA plus 3 bytes a pixel here), checked from the header.
+constexpr uint64_t kMaxInputPixels = 33177600;
 constexpr int kPad = 4;
 constexpr uint8_t kBackground = 24;
 
@@ -39,26 +43,18 @@ std::optional<Rgb8> load_rgb8(const fs::path& p) {
         if (!px || nch != 3) return std::nullopt;
         return Rgb8{fb->width, fb->height, std::move(*px)};
     }
-    auto in = OIIO::ImageInput::open(p.string());
-    if (!in) {
-        (void)OIIO::geterror();
-        return std::nullopt;
-    }
-    const OIIO::ImageSpec spec = in->spec();
-    if (spec.width <= 0 || spec.height <= 0 || spec.width > kMaxInputSide || spec.height > kMaxInputSide ||
-        spec.nchannels <= 0) {
-        in->close();
-        return std::nullopt;
-    }
-    const int nch = std::min(spec.nchannels, 3);
-    std::vector<uint8_t> raw(static_cast<size_t>(spec.width) * spec.height * nch);
-    const bool ok = in->read_image(0, 0, 0, nch, OIIO::TypeDesc::UINT8, raw.data());
-    in->close();
-    (void)in->geterror();
-    if (!ok) return std::nullopt;
-    Rgb8 img{spec.width, spec.height, std::vector<uint8_t>(static_cast<size_t>(spec.width) * spec.height * 3)};
-    for (size_t i = 0, n = static_cast<size_t>(spec.width) * spec.height; i < n; ++i)
-        for (int c = 0; c < 3; ++c) img.px[3 * i + c] = raw[i * nch + (nch == 3 ? c : 0)];
+    // PNG/JPEG/TGA through the image loader: its header checks (side, pixel budget, what the file's
+    // size can hold, PNG chunk lengths) run before any pixel buffer is allocated.
+    ImageLoadOptions o;
+    o.srgb_to_linear = false;  // keep the file's 8-bit values
+    o.max_dimension = kMaxInputSide;
+    o.max_pixels = kMaxInputPixels;
+    auto rgba = read_image_file(p, o);
+    if (!rgba) return std::nullopt;
+    Rgb8 img{rgba->width, rgba->height, std::vector<uint8_t>(static_cast<size_t>(rgba->width) * rgba->height * 3)};
+    for (size_t i = 0, n = static_cast<size_t>(rgba->width) * rgba->height; i < n; ++i)
+        for (int c = 0; c < 3; ++c)
+            img.px[3 * i + c] = static_cast<uint8_t>(std::lround(std::clamp(rgba->pixels[4 * i + c], 0.0f, 1.0f) * 255.0f));
     return img;
 }
 
@@ -127,31 +123,35 @@ Expected<void> write_contact_sheet(const std::vector<std::pair<int, fs::path>>& 
     if (columns < 1) return fail(loc, "contact sheet needs at least one column");
     columns = std::min<int>(columns, static_cast<int>(frames.size()));
 
-    std::vector<std::optional<Rgb8>> images;
-    images.reserve(frames.size());
-    int th = 0;
-    for (const auto& f : frames) {
-        images.push_back(load_rgb8(f.second));
-        if (!th && images.back())
-            th = std::max(1, static_cast<int>((static_cast<int64_t>(thumb_width) * images.back()->h +
-                                               images.back()->w / 2) / images.back()->w));
-    }
-    if (!th) return fail(loc, "none of the " + std::to_string(frames.size()) + " frames could be read");
-    th = std::min(th, 4 * thumb_width);
-
+    // One frame in memory at a time: the thumbnail height comes from the first readable frame, the
+    // sheet is allocated then, and each frame is drawn and dropped before the next is read.
     const int rows = static_cast<int>((frames.size() + columns - 1) / columns);
     const int64_t sw = static_cast<int64_t>(columns) * (thumb_width + kPad) + kPad;
-    const int64_t sh = static_cast<int64_t>(rows) * (th + kPad) + kPad;
-    if (sw > 32768 || sh > 32768 || sw * sh > (int64_t{1} << 28)) return fail(loc, "contact sheet would be too large");
-    const int W = static_cast<int>(sw), H = static_cast<int>(sh);
-    std::vector<uint8_t> sheet(static_cast<size_t>(W) * H * 3, kBackground);
+    std::vector<uint8_t> sheet;
+    std::vector<bool> readable(frames.size(), false);
+    int th = 0, W = 0, H = 0;
+    auto tile_x = [&](size_t i) { return kPad + static_cast<int>(i % columns) * (thumb_width + kPad); };
+    auto tile_y = [&](size_t i) { return kPad + static_cast<int>(i / columns) * (th + kPad); };
+    for (size_t i = 0; i < frames.size(); ++i) {
+        std::optional<Rgb8> img = load_rgb8(frames[i].second);
+        if (!img) continue;
+        if (!th) {
+            th = std::max(1, static_cast<int>((static_cast<int64_t>(thumb_width) * img->h + img->w / 2) / img->w));
+            th = std::min(th, 4 * thumb_width);
+            const int64_t sh = static_cast<int64_t>(rows) * (th + kPad) + kPad;
+            if (sw > 32768 || sh > 32768 || sw * sh > (int64_t{1} << 28)) return fail(loc, "contact sheet would be too large");
+            W = static_cast<int>(sw);
+            H = static_cast<int>(sh);
+            sheet.assign(static_cast<size_t>(W) * H * 3, kBackground);
+        }
+        draw_thumbnail(*img, sheet, W, tile_x(i), tile_y(i), thumb_width, th);
+        readable[i] = true;
+    }
+    if (!th) return fail(loc, "none of the " + std::to_string(frames.size()) + " frames could be read");
     const int scale = std::max(1, thumb_width / 80);
     for (size_t i = 0; i < frames.size(); ++i) {
-        const int x0 = kPad + static_cast<int>(i % columns) * (thumb_width + kPad);
-        const int y0 = kPad + static_cast<int>(i / columns) * (th + kPad);
-        if (images[i]) draw_thumbnail(*images[i], sheet, W, x0, y0, thumb_width, th);
-        else fill_rect(sheet, W, H, x0, y0, thumb_width, th, 96, 0, 0);
-        draw_label(sheet, W, H, x0, y0, th, scale, frames[i].first);
+        if (!readable[i]) fill_rect(sheet, W, H, tile_x(i), tile_y(i), thumb_width, th, 96, 0, 0);
+        draw_label(sheet, W, H, tile_x(i), tile_y(i), th, scale, frames[i].first);
     }
     return write_8bit_image(sheet, W, H, 3, out_png);
 }

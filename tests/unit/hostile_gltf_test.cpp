@@ -4,6 +4,8 @@
 // GltfImport.RefusesAbsoluteEncodedDotDotAndSymlinkedUris and GltfImport.RefusesImageUriThatEscapesTheSceneFolder.
 #include <gtest/gtest.h>
 
+
+#include <cstdio>
 #include <fstream>
 #include <string>
 
@@ -80,6 +82,56 @@ TEST(HostileGltf, ImagesSharingOneBufferViewAreHeldToTheImageByteLimit) {
     ASSERT_FALSE(many.ok());
     EXPECT_EQ(many.error().str(),
               "many.gltf: image 2 (4104 bytes) takes the file's images past the limit of 10000 bytes (1792 left)");
+}
+
+// The process's peak RSS in MB (VmHWM), and a reset of it to the current RSS (Linux clear_refs 5).
+double peak_rss_mb() {
+    std::ifstream in("/proc/self/status");
+    std::string line;
+    while (std::getline(in, line))
+        if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+    return -1.0;
+}
+bool reset_peak_rss() {
+    std::ofstream out("/proc/self/clear_refs");
+    out << "5";
+    out.flush();
+    return out.good();
+}
+
+TEST(HostileGltf, ImagesAreNotAllHeldTwiceWhileTheFileIsConverted) {
+    // Four external 16 MiB images (kept encoded). tinygltf holds them all (64 MiB) when conversion
+    // starts; copying each into the scene and releasing it at once keeps the peak near 64 + 16 MiB,
+    // where copying them all first reached 128 MiB (the peak is reset before the read).
+    auto dir = test::scratch_dir("hostile_gltf_image_peak");
+    constexpr size_t kImage = 16u << 20;
+    std::string json = R"({"asset":{"version":"2.0"},"images":[)";
+    for (int i = 0; i < 4; ++i) {
+        std::string name = "i";  // appended piece by piece: GCC 12 warns (-Wrestrict, falsely) on "i" + s
+        name += std::to_string(i);
+        name += ".png";
+        {
+            std::string png = "\x89PNG\r\n\x1a\n";
+            png.resize(kImage, char(i + 1));
+            std::ofstream(dir / name, std::ios::binary) << png;
+        }
+        json += i ? "," : "";
+        json += R"({"uri":")";
+        json += name;
+        json += R"("})";
+    }
+    std::ofstream(dir / "four.gltf") << json + "]}";
+    if (!reset_peak_rss() || peak_rss_mb() < 0) GTEST_SKIP() << "no /proc/self/clear_refs or VmHWM here";
+    const double before_mb = peak_rss_mb();
+    Diagnostics d;
+    auto g = read_gltf(dir / "four.gltf", GltfLimits{}, d);
+    ASSERT_TRUE(g.ok()) << g.error().str();
+    ASSERT_EQ(g->images.size(), 4u);
+    for (const auto& im : g->images) EXPECT_EQ(im.encoded.size(), kImage);
+    const double grew_mb = peak_rss_mb() - before_mb;
+    EXPECT_LT(grew_mb, 96.0) << "peak grew by " << grew_mb << " MB for 64 MiB of images";
+    EXPECT_GT(grew_mb, 60.0) << "the images themselves take 64 MiB; the measurement is broken";
+    std::printf("peak RSS grew by %.1f MB reading 64 MiB of images\n", grew_mb);
 }
 
 }  // namespace

@@ -1,8 +1,12 @@
 // tests/unit/output_contact_test.cpp — contact sheet layout, thumbnails, labels and missing frames.
 #include <OpenImageIO/Imath.h>
 
+#include <sys/resource.h>
+
 #include <array>
 #include <filesystem>
+#include <fstream>
+#include <string>
 #include <vector>
 
 #include <OpenEXR/ImfChannelList.h>
@@ -121,6 +125,52 @@ TEST(OutputContactSheet, FramesOverTheReadLimitsAreMissingTilesNotAllocations) {
     EXPECT_EQ(at(23, 4), (std::array<int, 3>{255, 0, 0}));  // tile 0: the readable frame
     EXPECT_EQ(at(47, 4), (std::array<int, 3>{96, 0, 0}));   // tile 1: PNG over 16384 a side, missing
     EXPECT_EQ(at(71, 4), (std::array<int, 3>{96, 0, 0}));   // tile 2: EXR over 65536 a side, missing
+}
+
+// Peak resident memory of this test process (each ctest test is its own process), in MB.
+double peak_rss_mb() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return static_cast<double>(u.ru_maxrss) / 1024.0;
+}
+
+// PNG's CRC-32 (bitwise; a few bytes only).
+uint32_t crc32(const std::string& bytes) {
+    uint32_t c = 0xffffffffu;
+    for (unsigned char b : bytes) {
+        c ^= b;
+        for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
+    }
+    return c ^ 0xffffffffu;
+}
+
+// A PNG signature and a valid IHDR chunk for w x h 8-bit RGB, then `rest` (no image data).
+std::string png_header(uint32_t w, uint32_t h, const std::string& rest) {
+    auto be32 = [](uint32_t v) {
+        return std::string{char(v >> 24), char(v >> 16), char(v >> 8), char(v)};
+    };
+    const std::string ihdr = "IHDR" + be32(w) + be32(h) + std::string("\x08\x02\x00\x00\x00", 5);
+    return "\x89PNG\r\n\x1a\n" + be32(13) + ihdr + be32(crc32(ihdr)) + rest;
+}
+
+TEST(OutputContactSheet, HostileHeadersAreRefusedBeforeTheirPixelsAreAllocated) {
+    // Each file is a few bytes: a PNG header declaring 16000x16000 (768 MB of 8-bit RGB, which the
+    // sheet once allocated and zeroed from the header alone) and a PNG declaring a 1.9 GB tEXt chunk
+    // (libpng allocates ancillary chunks by their declared length). Both must be missing tiles, read
+    // without the process growing by more than a few MB.
+    const auto dir = test::scratch_dir("output_contact_hostile");
+    ASSERT_TRUE(write_preview(solid(40, 20, vec3(0, 1, 0)), dir / "ok.png").ok());
+    std::ofstream(dir / "huge.png", std::ios::binary) << png_header(16000, 16000, "");
+    std::ofstream(dir / "text.png", std::ios::binary)
+        << png_header(1, 1, std::string("\x70\x69\x63\x2a", 4) + "tEXtCreation Time");
+    const double before = peak_rss_mb();
+    auto r = write_contact_sheet({{1, dir / "huge.png"}, {2, dir / "ok.png"}, {3, dir / "text.png"}}, dir / "sheet.png", 20, 3);
+    ASSERT_TRUE(r.ok()) << r.error().str();
+    EXPECT_LT(peak_rss_mb() - before, 64.0) << "reading the hostile headers allocated their declared sizes";
+    const Sheet sheet = read_sheet(dir / "sheet.png");
+    EXPECT_EQ(sheet.at(23, 4), (std::array<int, 3>{96, 0, 0}));  // tile 0: 16000x16000 header, missing
+    EXPECT_EQ(sheet.at(47, 4), (std::array<int, 3>{0, 255, 0}));  // tile 1: the readable frame
+    EXPECT_EQ(sheet.at(71, 4), (std::array<int, 3>{96, 0, 0}));  // tile 2: 1.9 GB tEXt chunk, missing
 }
 
 }  // namespace
