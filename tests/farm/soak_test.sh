@@ -25,6 +25,7 @@ trap '[ -n "$PID" ] && kill -KILL $PID 2>/dev/null' EXIT
 SCENE=$SRC/tiny.toml
 ARGS=(--frames 1-$N --set frames.range=1-$N --spp 4 --res 16x12 --threads 1)
 RANDOM=$SEED
+shopt -s nullglob
 start=$(date +%s)
 
 echo "== clean reference render of $N frames"
@@ -35,8 +36,8 @@ batch_ms=$(sed -n 's/^Summary: .* not written; \([0-9.]*\) s total.*/\1/p' "$WOR
 load_ms=$((ref_ms - batch_ms))
 frame_ms=$((batch_ms / N + 1))
 # Kill moments, seeded: a quarter of the runs die during start-up (a random moment in the first 90%
-# of the reference's start-up time), the others after a random 1..N/KILLS/2 frames of that run have
-# ended plus a random part of a frame, so the kills land in loading, rendering and writing and the
+# of the reference's start-up time), the others once a random 1..N/KILLS/2 more frames have been
+# written plus a random part of a frame, so the kills land in loading, rendering and writing and the
 # batch outlives them whatever the machine's speed.
 per_run=$((N / KILLS / 2 > 1 ? N / KILLS / 2 : 1))
 echo "reference: $ref_ms ms ($load_ms ms start-up, $frame_ms ms a frame); kills after up to $per_run frames a run"
@@ -58,6 +59,8 @@ for ((k = 1; k <= KILLS; ++k)); do
   run=$((run + 1))
   sig=$([ $((RANDOM % 2)) = 0 ] && echo KILL || echo TERM)
   log=$WORK/logs/run$run.log
+  have=("$WORK"/soak/f.*.exr)
+  before=${#have[@]}
   "$EXE" render "$SCENE" "${ARGS[@]}" --resume --out "$WORK/soak/f.####.exr" >"$log" 2>&1 &
   PID=$!
   if [ $((RANDOM % 4)) = 0 ]; then
@@ -66,7 +69,11 @@ for ((k = 1; k <= KILLS; ++k)); do
   else
     target=$((RANDOM % per_run + 1))
     when="after $target frame(s)"
-    while kill -0 $PID 2>/dev/null && [ "$(grep -c '^frame [0-9]* end ' "$log")" -lt $target ]; do sleep 0.01; done
+    while kill -0 $PID 2>/dev/null; do  # shell builtins only: the check lags the batch by milliseconds
+      have=("$WORK"/soak/f.*.exr)
+      [ ${#have[@]} -ge $((before + target)) ] && break
+      sleep 0.01
+    done
     sleep "$(awk -v m=$((RANDOM % frame_ms)) 'BEGIN{printf "%.3f", m/1000}')"
   fi
   kill -$sig $PID 2>/dev/null
