@@ -13,6 +13,7 @@
 #include <tiny_gltf.h>
 
 #include "loaders/gltf/gltf_accessor.h"
+#include "loaders/gltf/gltf_finite.h"
 #include "loaders/gltf/gltf_prescan.h"
 #include "loaders/gltf/gltf_sandbox_fs.h"
 #include "loaders/gltf/gltf_transform.h"
@@ -101,7 +102,7 @@ Expected<std::string_view> glb_json_chunk(std::span<const unsigned char> bytes, 
 }
 
 struct Converter {
-    const tinygltf::Model& m;
+    tinygltf::Model& m;  // images are moved out of it one by one
     const GltfLimits& limits;
     Diagnostics& diag;
     SourceLoc loc;
@@ -112,7 +113,7 @@ struct Converter {
     void convert_images() {
         image_map.assign(m.images.size(), -1);
         for (size_t i = 0; i < m.images.size(); ++i) {
-            const tinygltf::Image& im = m.images[i];
+            tinygltf::Image& im = m.images[i];
             if (im.image.empty()) {
                 diag.warn(loc, "image " + std::to_string(i) + " ('" + (im.uri.empty() ? im.name : im.uri) +
                                    "') could not be loaded; materials using it are untextured");
@@ -124,6 +125,7 @@ struct Converter {
             if (g.mime_type.empty()) g.mime_type = im.mimeType;
             g.encoded.resize(im.image.size());
             std::memcpy(g.encoded.data(), im.image.data(), im.image.size());
+            std::vector<unsigned char>().swap(im.image);  // so the images are not all held twice
             image_map[i] = int(out.images.size());
             out.images.push_back(std::move(g));
         }
@@ -287,7 +289,11 @@ struct Converter {
             } else if (p.material >= 0) {
                 diag.warn(loc, "'" + who + "': material " + std::to_string(p.material) + " does not exist");
             }
+            if (auto fin = refuse_nonfinite_positions(g, who, loc, ""); !fin) return fail(fin.error());
+            sanitize_normals_and_uvs(g, who, loc, diag);
             bake_transform(g, world);
+            if (auto fin = refuse_nonfinite_positions(g, who, loc, " after its node transform"); !fin)
+                return fail(fin.error());
             vertices += nv;
             triangles += g.indices.size() / 3;
             out.primitives.push_back(std::move(g));

@@ -137,8 +137,10 @@ TEST(FarmBatch, TerminalBarShowsTheFrameInFlightAndEtas) {
 
 TEST(FarmBatch, SkipExistingRendersOnlyMissingFrames) {
     Fixture fx("farm_batch_skip", {1, 2, 3, 4});
-    std::ofstream(fx.out(2)) << "old";
-    std::ofstream(fx.out(4)) << "old";
+    for (int f : {2, 4}) {  // complete frames: the output and its stats sidecar
+        std::ofstream(fx.out(f)) << "old";
+        std::ofstream(fs::path(fx.out(f)) += ".json") << "{}";
+    }
     fx.opt.skip_existing = true;
     EXPECT_EQ(run_batch(fx.opt, fx.writer()), 0);
     EXPECT_EQ(fx.rendered, (std::vector<int>{1, 3}));
@@ -247,6 +249,51 @@ TEST(FarmBatch, WritesAJsonStatsSidecarPerFrame) {
     off.opt.stats_sidecar = false;
     ASSERT_EQ(run_batch(off.opt, off.writer()), 0);
     EXPECT_FALSE(fs::exists(off.dir / "f.0007.exr.json"));
+}
+
+TEST(FarmBatch, AFrameWhoseSidecarCannotBeWrittenFailsAndItsOutputIsRemoved) {
+    // Frame 2's sidecar name is taken by a folder, so its rename fails (a permanent error, exit 1);
+    // the frame must not be left looking complete (EXR without stats) for --resume to skip.
+    Fixture fx("farm_batch_sidecar_fails", {1, 2, 3});
+    fs::create_directories(fx.dir / "f.0002.exr.json" / "x");
+    BatchSummary sum;
+    fx.opt.summary = &sum;
+    EXPECT_EQ(run_batch(fx.opt, fx.writer()), 1);
+    EXPECT_TRUE(fs::exists(fx.out(1)));
+    EXPECT_TRUE(fs::exists(fx.dir / "f.0001.exr.json"));
+    EXPECT_FALSE(fs::exists(fx.out(2)));
+    EXPECT_FALSE(fs::exists(fx.out(3)));  // the batch stops at the failed frame
+    EXPECT_EQ(sum.rendered, 1);
+    EXPECT_EQ(sum.failed, 1);
+    const std::string e = fx.err.str();
+    EXPECT_NE(e.find("frame 2 FAILED: " + (fx.dir / "f.0002.exr.json").string() + ": stats sidecar: cannot rename"),
+              std::string::npos)
+        << e;
+    EXPECT_NE(e.find("(the frame's outputs were removed)"), std::string::npos) << e;
+    for (const auto& ent : fs::directory_iterator(fx.dir))
+        EXPECT_EQ(ent.path().filename().string().find(".tmp."), std::string::npos) << ent.path();
+}
+
+TEST(FarmBatch, ResumeRedoesAFrameWhoseSidecarIsMissing) {
+    // A batch killed between a frame's EXR rename and its sidecar's (found by farm.soak): the frame
+    // is not complete, so --resume renders it again instead of skipping it without stats.
+    Fixture fx("farm_batch_resume_nosidecar", {1, 2});
+    ASSERT_EQ(run_batch(fx.opt, fx.writer()), 0);
+    fs::remove(fx.dir / "f.0002.exr.json");
+    fx.rendered.clear();
+    fx.opt.skip_existing = true;
+    BatchSummary sum;
+    fx.opt.summary = &sum;
+    EXPECT_EQ(run_batch(fx.opt, fx.writer()), 0);
+    EXPECT_EQ(fx.rendered, (std::vector<int>{2}));
+    EXPECT_EQ(sum.skipped, 1);
+    EXPECT_TRUE(fs::exists(fx.dir / "f.0002.exr.json"));
+    // Without sidecars, the outputs alone decide.
+    fs::remove(fx.dir / "f.0002.exr.json");
+    fx.rendered.clear();
+    fx.opt.stats_sidecar = false;
+    EXPECT_EQ(run_batch(fx.opt, fx.writer()), 0);
+    EXPECT_TRUE(fx.rendered.empty());
 }
 
 TEST(FarmBatch, CancelFlagStopsAfterTheFrameInFlight) {
