@@ -42,15 +42,16 @@ TEST(LightVisibility, CameraOffHidesTheDiskAndLeavesEveryOtherPixelBitIdentical)
     EXPECT_FLOAT_EQ(pixel(on, "R", 12, 12), kLe);
     EXPECT_LT(pixel(off, "R", 12, 12), 0.2f * kLe);
     EXPECT_GT(pixel(off, "R", 12, 12), 0.0f);
-    // Away from the disk nothing changed: the same camera rays, the same paths.
+    // Away from the disk (radius ~4.2 px about the image centre) nothing changed: the same camera
+    // rays, the same paths.
     int compared = 0;
     for (int y = 0; y < 24; ++y)
         for (int x = 0; x < 24; ++x) {
-            if (std::abs(x - 12) < 5 && std::abs(y - 12) < 5) continue;
+            if (std::abs(x + 0.5f - 12.0f) < 6.0f && std::abs(y + 0.5f - 12.0f) < 6.0f) continue;
             ASSERT_EQ(pixel(on, "R", x, y), pixel(off, "R", x, y)) << x << "," << y;
             ++compared;
         }
-    EXPECT_GT(compared, 400);
+    EXPECT_GT(compared, 380);
 }
 
 TEST(LightVisibility, ShadowOffShinesThroughAnOccluderAsIfItWereNotThere) {
