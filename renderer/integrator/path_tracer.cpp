@@ -287,61 +287,101 @@ vec3 visible_shading_normal(const vec3& n, const vec3& ng, const vec3& wo) {
     return glm::normalize(perp * (std::sqrt(1.0f - kMinCos * kMinCos) / len) + kMinCos * wo);
 }
 
+namespace {
+
+// The path so far: radiance, throughput, and what the BSDF sample that produced the current ray
+// leaves for weighting a light that ray reaches.
+struct PathState {
+    vec3 L{0.0f}, beta{1.0f};
+    float prev_pdf = 0.0f;           // solid-angle pdf of that BSDF sample
+    vec3 prev_p{0.0f};               // its origin (for light pdfs)
+    vec3 prev_n{0.0f, 0.0f, 1.0f};   // its shading normal
+    vec3 prev_diffuse{1.0f};         // diffuse share of its f (only with lobe-limited lights)
+};
+
+// Weight of light `light` reached along `dir` by the ray of path depth `depth`: 1 for camera rays;
+// else the MIS weight against next-event estimation, times the share of the lobes it reaches.
+vec3 reached_light_weight(const TraceContext& ctx, const LightSelector& selector, const PathState& st, int depth,
+                          const Light& light, const vec3& dir) {
+    if (depth == 0) return vec3(1.0f);
+    if (light.delta() || !light.visibility.shadow) return vec3(0.0f);  // next-event estimation carries them
+    float w = 1.0f;
+    switch (ctx.settings->sampling) {
+        case Sampling::Bsdf: break;
+        case Sampling::Light: w = 0.0f; break;
+        case Sampling::Mis:
+        default:
+            w = power_heuristic(st.prev_pdf, static_cast<float>(light_samples_at(ctx, depth - 1)) *
+                                                 selector.probability(0) * light.pdf_at(st.prev_p, st.prev_n, dir));
+    }
+    const LightVisibility& v = light.visibility;
+    if (v.diffuse && v.specular) return vec3(w);
+    return w * ((v.diffuse ? st.prev_diffuse : vec3(0.0f)) + (v.specular ? vec3(1.0f) - st.prev_diffuse : vec3(0.0f)));
+}
+
+// A ray that found no surface: the area light it reached (index `area`), else the infinite lights
+// (none for camera rays on a transparent film; camera rays skip lights hidden from the camera).
+void add_escaped(const TraceContext& ctx, const LightSelector& selector, int depth, const Ray& ray, int area,
+                 PathState& st, FilmSample& out) {
+    const LightList& lights = ctx.scene->lights;
+    if (area >= 0) {
+        const Light& light = *lights[area];
+        st.L += st.beta * light.radiance(ray.dir) * reached_light_weight(ctx, selector, st, depth, light, ray.dir);
+        if (depth == 0) out.alpha = 1.0f;
+        return;
+    }
+    if (depth == 0 && ctx.transparent_background) return;
+    for (const auto& lp : lights)
+        if (lp->infinite() && (depth > 0 || lp->visibility.camera))
+            st.L += st.beta * lp->radiance(ray.dir) * reached_light_weight(ctx, selector, st, depth, *lp, ray.dir);
+}
+
+// Samples the BSDF for the next segment, updates the throughput (with Russian roulette) and makes
+// `ray` the next ray; false when the path ends.
+bool continue_path(const TraceContext& ctx, const SurfaceHit& sh, const Frame& frame, const Bsdf& bsdf, const vec3& wo,
+                   int depth, const PathSampler& rng, PathState& st, Ray& ray) {
+    const RenderSettings& set = *ctx.settings;
+    const uint32_t db = dim_base(depth);
+    const BsdfSample bs = bsdf.sample(wo, vec3(rng.uniform(db + 6), rng.uniform(db + 4), rng.uniform(db + 5)));
+    if (!bs.ok) return false;
+    const vec3 wi_world = glm::normalize(frame.to_world(bs.wi));
+    if (glm::dot(wi_world, sh.ng) <= 0.0f) return false;  // below the geometric surface
+    st.beta *= bs.weight;
+    if (ctx.lobe_limited_lights) st.prev_diffuse = diffuse_share(bsdf, wo, bs.wi);
+    if (!(max_component(st.beta) > 0.0f) || !std::isfinite(st.beta.r + st.beta.g + st.beta.b)) return false;  // any channel
+    st.prev_pdf = bs.pdf;
+    st.prev_p = sh.p;
+    st.prev_n = sh.n;
+    if (set.russian_roulette && depth + 1 >= set.rr_start_depth) {
+        const float q = std::clamp(1.0f - max_component(st.beta), 0.0f, 0.95f);
+        if (rng.uniform(db + 7) < q) return false;
+        st.beta /= 1.0f - q;
+    }
+    ray.origin = offset_ray_origin(sh.p, sh.ng);
+    ray.dir = wi_world;
+    ray.tmin = 0.0f;
+    ray.tmax = kInf;
+    return true;  // ray.time stays the camera sample's
+}
+
+}  // namespace
+
 FilmSample trace_camera_sample(const TraceContext& ctx, const CameraRay& cr, const PathSampler& rng, uint64_t& rays) {
     const RenderScene& scene = *ctx.scene;
-    const RenderSettings& set = *ctx.settings;
-    const LightList& lights = scene.lights;
-    const LightSelector selector(lights);
-    const Sampling mode = set.sampling;
+    const LightSelector selector(scene.lights);
     const float time = cr.ray.time;
-
     FilmSample out;
-    vec3 L(0.0f), beta(1.0f);
+    PathState st;
     Ray ray = cr.ray;
-    float prev_pdf = 0.0f;   // solid-angle pdf of the BSDF sample that produced `ray`
-    vec3 prev_p(0.0f);       // origin of that sample (for light pdfs)
-    vec3 prev_n(0.0f, 0.0f, 1.0f);  // its shading normal
-    vec3 prev_diffuse(1.0f);  // diffuse share of that sample's f (only with lobe-limited lights)
-
-    // Weight of emission found by BSDF sampling (camera rays: 1).
-    auto bsdf_hit_weight = [&](int depth, const Light& light, const vec3& dir) -> float {
-        if (depth == 0) return 1.0f;
-        if (light.delta() || !light.visibility.shadow) return 0.0f;  // next-event estimation carries them
-        switch (mode) {
-            case Sampling::Bsdf: return 1.0f;
-            case Sampling::Light: return 0.0f;
-            case Sampling::Mis:
-            default:
-                return power_heuristic(prev_pdf, static_cast<float>(light_samples_at(ctx, depth - 1)) *
-                                                     selector.probability(0) * light.pdf_at(prev_p, prev_n, dir));
-        }
-    };
-
-    // Emission found by BSDF sampling from a light that reaches only some lobes keeps their share.
-    auto lobe_factor = [&](int depth, const Light& light) -> vec3 {
-        const LightVisibility& v = light.visibility;
-        if (depth == 0 || (v.diffuse && v.specular)) return vec3(1.0f);
-        return (v.diffuse ? prev_diffuse : vec3(0.0f)) + (v.specular ? vec3(1.0f) - prev_diffuse : vec3(0.0f));
-    };
-
     for (int depth = 0;; ++depth) {
         float t_light = kInf;
-        const int area = nearest_area_light(lights, ray, t_light, -1, depth == 0);
+        const int area = nearest_area_light(scene.lights, ray, t_light, -1, depth == 0);
         Ray sray = ray;
         sray.tmax = std::min(ray.tmax, t_light);
         const SurfaceResult sr = find_surface(ctx, sray, depth, rng, depth == 0 ? &cr : nullptr, rays);
-        L += beta * sr.additive;
-
+        st.L += st.beta * sr.additive;
         if (!sr.found) {
-            if (area >= 0) {
-                const Light& light = *lights[area];
-                L += beta * light.radiance(ray.dir) * lobe_factor(depth, light) * bsdf_hit_weight(depth, light, ray.dir);
-                if (depth == 0) out.alpha = 1.0f;
-            } else if (!(depth == 0 && ctx.transparent_background)) {
-                for (const auto& lp : lights)
-                    if (lp->infinite() && (depth > 0 || lp->visibility.camera))
-                        L += beta * lp->radiance(ray.dir) * lobe_factor(depth, *lp) * bsdf_hit_weight(depth, *lp, ray.dir);
-            }
+            add_escaped(ctx, selector, depth, ray, area, st, out);
             break;
         }
 
@@ -351,49 +391,24 @@ FilmSample trace_camera_sample(const TraceContext& ctx, const CameraRay& cr, con
         const vec3 wo_world = -ray.dir;
         sh.n = visible_shading_normal(sh.n, sh.ng, wo_world);
         if (depth == 0) record_first_hit(scene, sh, base_rgb, time, out);
-
         if (mat.unlit) {
-            L += beta * base_rgb;
+            st.L += st.beta * base_rgb;
             break;
         }
-        if (mat.emissive()) L += beta * mat.emission * mat.emission_scale;
+        if (mat.emissive()) st.L += st.beta * mat.emission * mat.emission_scale;
         if (depth == 0 && mat.shadow_catcher) {
             shade_catcher(ctx, selector, sh, rng, time, rays, out);
             break;
         }
-        if (depth >= set.max_depth) break;
+        if (depth >= ctx.settings->max_depth) break;
 
         const Frame frame(sh.n);
         const vec3 wo = frame.to_local(wo_world);
         const Bsdf bsdf(base_rgb, mat.specular, mat.roughness);
-        const uint32_t db = dim_base(depth);
-        L += beta * estimate_direct(ctx, selector, sh, frame, bsdf, wo, depth, rng, time, rays);
-
-        // BSDF sampling for the next segment.
-        const BsdfSample bs = bsdf.sample(wo, vec3(rng.uniform(db + 6), rng.uniform(db + 4), rng.uniform(db + 5)));
-        if (!bs.ok) break;
-        const vec3 wi_world = glm::normalize(frame.to_world(bs.wi));
-        if (glm::dot(wi_world, sh.ng) <= 0.0f) break;  // below the geometric surface
-        beta *= bs.weight;
-        if (ctx.lobe_limited_lights) prev_diffuse = diffuse_share(bsdf, wo, bs.wi);
-        if (!(max_component(beta) > 0.0f) || !std::isfinite(beta.r + beta.g + beta.b)) break;  // any channel
-        prev_pdf = bs.pdf;
-        prev_p = sh.p;
-        prev_n = sh.n;
-
-        if (set.russian_roulette && depth + 1 >= set.rr_start_depth) {
-            const float q = std::clamp(1.0f - max_component(beta), 0.0f, 0.95f);
-            if (rng.uniform(db + 7) < q) break;
-            beta /= 1.0f - q;
-        }
-
-        ray.origin = offset_ray_origin(sh.p, sh.ng);
-        ray.dir = wi_world;
-        ray.tmin = 0.0f;
-        ray.tmax = kInf;
-        ray.time = time;
+        st.L += st.beta * estimate_direct(ctx, selector, sh, frame, bsdf, wo, depth, rng, time, rays);
+        if (!continue_path(ctx, sh, frame, bsdf, wo, depth, rng, st, ray)) break;
     }
-    out.radiance = out.catcher ? vec3(0.0f) : L;
+    out.radiance = out.catcher ? vec3(0.0f) : st.L;
     return out;
 }
 
