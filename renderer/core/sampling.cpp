@@ -6,18 +6,23 @@
 
 namespace md3r {
 
+void sincos_quarter(float x, float& s, float& c) {
+    const float x2 = x * x;
+    s = x * (1.0f + x2 * (-1.0f / 6.0f + x2 * (1.0f / 120.0f + x2 * (-1.0f / 5040.0f))));
+    c = 1.0f + x2 * (-0.5f + x2 * (1.0f / 24.0f + x2 * (-1.0f / 720.0f + x2 * (1.0f / 40320.0f))));
+}
+
 vec2 sample_concentric_disk(vec2 u) {
     const vec2 o = 2.0f * u - vec2(1.0f);
     if (o.x == 0.0f && o.y == 0.0f) return vec2(0.0f);
-    float r, theta;
-    if (std::abs(o.x) > std::abs(o.y)) {
-        r = o.x;
-        theta = (kPi / 4.0f) * (o.y / o.x);
-    } else {
-        r = o.y;
-        theta = kPi / 2.0f - (kPi / 4.0f) * (o.x / o.y);
-    }
-    return r * vec2(std::cos(theta), std::sin(theta));
+    // Shirley-Chiu: the square's point maps to radius r and angle phi = pi/4 t in the horizontal
+    // wedges, pi/2 - pi/4 t in the vertical ones, with |t| <= 1; so only |angle| <= pi/4 is needed.
+    const bool horizontal = std::abs(o.x) > std::abs(o.y);
+    const float r = horizontal ? o.x : o.y;
+    const float t = horizontal ? o.y / o.x : o.x / o.y;
+    float s, c;
+    sincos_quarter((kPi / 4.0f) * t, s, c);
+    return horizontal ? vec2(r * c, r * s) : vec2(r * s, r * c);
 }
 
 vec3 sample_cosine_hemisphere(vec2 u) {

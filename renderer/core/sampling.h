@@ -9,6 +9,10 @@ namespace md3r {
 inline constexpr float kPi = 3.14159265358979323846f;
 inline constexpr float kInvPi = 0.31830988618379067154f;
 
+// sin and cos of x for |x| <= pi/4 from their Taylor polynomials (error < 4e-7): several times
+// cheaper than libm's sincosf, and plain arithmetic, so every machine gives the same bits (libm picks
+// an FMA variant where the CPU has one).
+void sincos_quarter(float x, float& s, float& c);
 // Concentric (Shirley–Chiu) map to the unit disk.
 vec2 sample_concentric_disk(vec2 u);
 // Cosine-weighted hemisphere around +Z; pdf = cos(theta) / pi.

@@ -1,6 +1,7 @@
 // tests/unit/core_sampling_test.cpp — counter-based RNG and sampling warps.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "renderer/core/frame.h"
@@ -97,4 +98,33 @@ TEST(Tiles, CoverTheImageExactlyOnce) {
     EXPECT_EQ(tiles.size(), 3u * 2u);
 }
 
+}  // namespace md3r
+
+namespace md3r {
+namespace {
+
+TEST(Sampling, QuarterTurnSinCosPolynomialsMatchLibmToFloatPrecision) {
+    double worst = 0.0;
+    for (int i = -4000; i <= 4000; ++i) {
+        const float x = static_cast<float>(i) / 4000.0f * (kPi / 4.0f);
+        float s, c;
+        sincos_quarter(x, s, c);
+        worst = std::max({worst, std::fabs(s - std::sin(static_cast<double>(x))), std::fabs(c - std::cos(static_cast<double>(x)))});
+    }
+    EXPECT_LT(worst, 4e-7);
+}
+
+TEST(Sampling, ConcentricDiskMatchesTheShirleyChiuMapWithLibmTrigonometry) {
+    for (int i = 0; i < 2000; ++i) {
+        const vec2 u = SampleRng(5, 0, i, 0, 0).uniform2(0);
+        const float a = 2.0f * u.x - 1.0f, b = 2.0f * u.y - 1.0f;
+        const bool h = std::fabs(a) > std::fabs(b);
+        const double r = h ? a : b, phi = h ? (kPi / 4.0) * (b / a) : kPi / 2.0 - (kPi / 4.0) * (a / b);
+        const vec2 d = sample_concentric_disk(u);
+        EXPECT_NEAR(d.x, r * std::cos(phi), 1e-6) << i;
+        EXPECT_NEAR(d.y, r * std::sin(phi), 1e-6) << i;
+    }
+}
+
+}  // namespace
 }  // namespace md3r
