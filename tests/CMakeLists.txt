@@ -66,6 +66,14 @@ if(TARGET test_cli)
   target_compile_definitions(test_cli PRIVATE MD3R_EXE="$<TARGET_FILE:md3render>")
 endif()
 
+# The batch report in headless Chromium (skipped, exit 77, when chromium is not installed).
+if(TARGET md3render)
+  add_test(NAME report.browser
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/browser_test.sh $<TARGET_FILE:md3render>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/report)
+  set_tests_properties(report.browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS report)
+endif()
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/farm/CMakeLists.txt)
   add_subdirectory(farm)
 endif()

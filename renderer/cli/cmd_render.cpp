@@ -1,7 +1,8 @@
 // renderer/cli/cmd_render.cpp — `md3render render scene.toml [--frames 1-120] ...`: the main job.
 // Parses the scene (all errors at once, exit 2), loads every asset once, then renders the frames
 // in order through the farm module's batch runner (skip-existing/resume, progress lines, exit
-// codes, stats sidecars); each frame's EXR (+ PNG preview) is written through a temp file + rename.
+// codes, stats sidecars); each frame's EXR (+ PNG preview) is written through a temp file + rename;
+// at the end `<output folder>/report.html` (unless --no-report) shows the folder's batch.
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -12,11 +13,13 @@
 #include "renderer/cli/frame_writer.h"
 #include "renderer/cli/scene_shot.h"
 #include "renderer/cli/warnings.h"
+#include "renderer/farm/batch_report.h"
 #include "renderer/farm/batch_runner.h"
 #include "renderer/farm/farm_env.h"
 #include "renderer/farm/farm_paths.h"
 #include "renderer/farm/frame_pattern.h"
 #include "renderer/farm/frame_range.h"
+#include "renderer/farm/report_html.h"
 
 namespace md3r::cli {
 
@@ -33,6 +36,7 @@ struct RenderArgs {
     std::string out;
     std::vector<std::string> sets;
     bool no_preview = false;
+    bool no_report = false;
     bool check = false;
     int lod = -1;  // -1: each character's own character.lod
     bool verbose = false;
@@ -70,6 +74,34 @@ bool load_scene(const RenderArgs& a, SceneDesc& out) {
         for (auto& c : scene->characters) c.lod = a.lod;
     out = std::move(*scene);
     return true;
+}
+
+// What every sidecar of this batch records about the job (read back by `md3render report`).
+std::string job_members(const RenderArgs& a, const SceneDesc& d, const FramePlan& plan, int time_samples, bool preview) {
+    std::string j = job_json_member("scene", std::filesystem::absolute(a.scene).lexically_normal().string());
+    j += job_json_member("command", invocation());
+    j += job_json_member("version", std::string(kVersion));
+    j += job_json_member("width", static_cast<double>(d.render.width));
+    j += job_json_member("height", static_cast<double>(d.render.height));
+    j += job_json_member("spp_setting", static_cast<double>(d.render.spp));
+    j += job_json_member("adaptive", d.render.adaptive);
+    j += job_json_member("time_samples", static_cast<double>(time_samples));
+    j += job_json_member("max_depth", static_cast<double>(d.render.max_depth));
+    j += job_json_member("frames", format_frame_spec(plan.frames));
+    j += job_json_member("exr_pattern", plan.exr_pattern.string());
+    if (preview) j += job_json_member("preview_pattern", plan.preview_pattern.string());
+    return j;
+}
+
+// `<output folder>/report.html` of every frame the folder's sidecars record (docs/farm.md); a failure
+// is a warning, never the batch's exit status.
+void write_batch_report(const FramePlan& plan, const BatchSummary& run) {
+    const std::filesystem::path page = plan.exr_pattern.parent_path() / "report.html";
+    auto report = load_batch_report(plan.exr_pattern);
+    if (report) report->skipped = run.skipped;
+    Expected<void> written = report ? write_report_html(*report, page) : Expected<void>(fail(report.error()));
+    if (written) std::cout << "report: " << page.string() << std::endl;
+    else std::cerr << "md3render render: warning: batch report not written: " << written.error().str() << "\n";
 }
 
 int run_render(const RenderArgs& a) {
@@ -124,6 +156,7 @@ int run_render(const RenderArgs& a) {
     opts.frames = frames;
     opts.skip_existing = a.skip_existing;
     opts.outputs_of = outputs_of;
+    opts.sidecar_job = job_members(a, desc, plan, shot->time_samples, preview);
     Shot* s = shot.get();
     FrameRenderProgressFn render_one = [s, &desc, &plan, preview, keep_alpha, over_backdrop](
                                            int frame, const std::atomic<bool>& cancel,
@@ -150,9 +183,15 @@ int run_render(const RenderArgs& a) {
         res.rays = stats.rays;
         res.mrays_per_s = stats.mrays_per_second();
         res.rejected_samples = stats.rejected_samples;
+        const double pixels = static_cast<double>(desc.render.width) * desc.render.height;
+        res.mean_spp = pixels > 0 ? static_cast<double>(stats.camera_samples) / pixels : 0.0;
         return res;
     };
-    return run_batch(opts, render_one);
+    BatchSummary summary;
+    opts.summary = &summary;
+    const int status = run_batch(opts, render_one);
+    if (!a.no_report) write_batch_report(plan, summary);
+    return status;
 }
 
 }  // namespace
@@ -172,6 +211,7 @@ void add_render_command(CLI::App& root, std::vector<Command>& out) {
     sub->add_option("--out", args->out, "output EXR pattern, relative to the current folder (overrides output.path)");
     sub->add_option("--set", args->sets, "override any scene key: --set render.spp=16 (repeatable)")->allow_extra_args(false);
     sub->add_flag("--no-preview", args->no_preview, "do not write PNG previews");
+    sub->add_flag("--no-report", args->no_report, "do not write <output folder>/report.html at the end");
     sub->add_flag("--check", args->check, "load and validate the scene and its assets, render nothing");
     sub->add_option("--lod", args->lod, "level of detail of every character: 0 full, 1, 2 (overrides character.lod)")
         ->check(CLI::Range(0, 2));

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace md3r::cli {
@@ -14,6 +15,12 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitRenderError = 1;   // runtime / render failure
 inline constexpr int kExitUsage = 2;         // usage, scene or input error
 inline constexpr int kExitTransient = 75;    // EX_TEMPFAIL: worth retrying
+
+// The version --version prints and sidecars/reports record.
+inline constexpr const char* kVersion = "0.1.0";
+
+// The command line this process was started with (arguments shell-quoted where needed), set by run().
+const std::string& invocation();
 
 struct Command {
     CLI::App* app = nullptr;
@@ -28,5 +35,6 @@ void add_prop_command(CLI::App& root, std::vector<Command>& out);
 void add_submit_command(CLI::App& root, std::vector<Command>& out);
 void add_farm_status_command(CLI::App& root, std::vector<Command>& out);
 void add_contact_sheet_command(CLI::App& root, std::vector<Command>& out);
+void add_report_command(CLI::App& root, std::vector<Command>& out);
 
 }  // namespace md3r::cli

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <iostream>
 #include <set>
 #include <sstream>
@@ -129,13 +130,62 @@ double peak_rss_mb() {
     return static_cast<double>(ru.ru_maxrss) / 1024.0;  // Linux: KiB
 }
 
+double process_cpu_seconds() {
+    struct rusage ru {};
+    if (getrusage(RUSAGE_SELF, &ru) != 0) return 0.0;
+    auto tv = [](const timeval& t) { return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_usec) * 1e-6; };
+    return tv(ru.ru_utime) + tv(ru.ru_stime);
+}
+
+std::string utc_now_iso8601() {
+    const std::time_t t = std::time(nullptr);
+    std::tm tm {};
+    gmtime_r(&t, &tm);
+    char b[32];
+    std::strftime(b, sizeof b, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    return b;
+}
+
+namespace {
+// `"key": ` built piece by piece (GCC 12 warns, falsely, with -Wrestrict on "\"" + s).
+std::string json_key(const std::string& key) {
+    std::string o = "\"";
+    o += json_escape(key);
+    o += "\": ";
+    return o;
+}
+}  // namespace
+
+std::string job_json_member(const std::string& key, const std::string& value) {
+    std::string o = json_key(key);
+    o += '"';
+    o += json_escape(value);
+    o += "\", ";
+    return o;
+}
+std::string job_json_member(const std::string& key, double value) {
+    std::string o = json_key(key);
+    o += fixed(value, value == std::floor(value) ? 0 : 4);
+    o += ", ";
+    return o;
+}
+std::string job_json_member(const std::string& key, bool value) {
+    std::string o = json_key(key);
+    o += value ? "true, " : "false, ";
+    return o;
+}
+
 std::string frame_stats_json(int frame, double seconds, const FrameJobResult& r, double rss_mb, const std::string& host,
-                             int exit_status, const std::string& error) {
+                             int exit_status, const std::string& error, const FrameSidecarInfo& info) {
     std::ostringstream o;
     o << "{\"frame\": " << frame << ", \"seconds\": " << fixed(seconds, 4) << ", \"render_seconds\": " << fixed(r.seconds, 4)
       << ", \"spp\": " << r.spp << ", \"rays\": " << r.rays << ", \"mrays_per_s\": " << fixed(r.mrays_per_s, 3)
       << ", \"rejected_samples\": " << r.rejected_samples
-      << ", \"peak_rss_mb\": " << fixed(rss_mb, 1) << ", \"host\": \"" << json_escape(host) << "\", \"exit\": " << exit_status;
+      << ", \"peak_rss_mb\": " << fixed(rss_mb, 1) << ", \"host\": \"" << json_escape(host) << "\""
+      << ", \"cpu_seconds\": " << fixed(info.cpu_seconds, 3) << ", \"mean_spp\": " << fixed(r.mean_spp, 2)
+      << ", \"date\": \"" << json_escape(info.date) << "\", \"exr\": \"" << json_escape(info.exr) << "\", ";
+    if (!info.preview.empty()) o << "\"preview\": \"" << json_escape(info.preview) << "\", ";
+    o << info.job << "\"exit\": " << exit_status;
     if (!error.empty()) o << ", \"error\": \"" << json_escape(error) << "\"";
     o << "}\n";
     return o.str();
@@ -232,11 +282,12 @@ int run_batch(const BatchOptions& opt, const FrameRenderProgressFn& render) {
         }
     };
     auto write_sidecar = [&](const std::vector<fs::path>& outs, int frame, double secs, const FrameJobResult& r, int status,
-                             const std::string& msg) {
+                             const std::string& msg, double cpu) {
         if (!opt.stats_sidecar || outs.empty()) return;
         fs::path side = outs[0];
         side += ".json";
-        const std::string text = frame_stats_json(frame, secs, r, peak_rss_mb(), host, status, msg);
+        FrameSidecarInfo info{cpu, utc_now_iso8601(), outs[0].string(), outs.size() > 1 ? outs[1].string() : "", opt.sidecar_job};
+        const std::string text = frame_stats_json(frame, secs, r, peak_rss_mb(), host, status, msg, info);
         auto w = write_file_atomic(side, [&](const fs::path& tmp) -> Expected<void> {
             FILE* f = std::fopen(tmp.c_str(), "wb");
             if (!f) return fail(Error::os(SourceLoc{tmp.string()}, "cannot open", errno));
@@ -301,6 +352,7 @@ int run_batch(const BatchOptions& opt, const FrameRenderProgressFn& render) {
         clear_bar();
         log << "frame " << frame << " start " << count << std::endl;
         const auto t0 = clock::now();
+        const double cpu0 = process_cpu_seconds();
         frame_start = t0;
         frame_fraction = 0.0;
         bar_label = "frame " + std::to_string(frame);
@@ -314,6 +366,7 @@ int run_batch(const BatchOptions& opt, const FrameRenderProgressFn& render) {
             }
         }();
         const double secs = std::chrono::duration<double>(clock::now() - t0).count();
+        const double cpu = process_cpu_seconds() - cpu0;
         oc.seconds = secs;
         frame_fraction = 0.0;
         bar_label.clear();
@@ -334,7 +387,7 @@ int run_batch(const BatchOptions& opt, const FrameRenderProgressFn& render) {
             ++written;
             ++rendered_count;
             work_seconds += secs;
-            write_sidecar(outs, frame, secs, res, 0, {});
+            write_sidecar(outs, frame, secs, res, 0, {}, cpu);
         } else if (cancel->load()) {
             err << "md3render: frame " << frame << " abandoned (stop requested): " << r.error().str() << std::endl;
             oc.state = FrameOutcome::State::Cancelled;
@@ -347,7 +400,7 @@ int run_batch(const BatchOptions& opt, const FrameRenderProgressFn& render) {
             oc.error = r.error().str();
             (tr ? transient : hard_failure) = true;
             ++sum.failed;
-            write_sidecar(outs, frame, secs, FrameJobResult{}, tr ? 75 : 1, oc.error);
+            write_sidecar(outs, frame, secs, FrameJobResult{}, tr ? 75 : 1, oc.error, cpu);
         }
         sum.frames.push_back(oc);
         ++done;

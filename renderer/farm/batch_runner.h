@@ -32,6 +32,7 @@ struct FrameJobResult {
     uint64_t rays = 0;
     double mrays_per_s = 0.0;
     uint64_t rejected_samples = 0;  // NaN/Inf camera samples (renderer/integrator/render_scene.h)
+    double mean_spp = 0.0;          // camera samples per pixel traced (< spp with adaptive sampling; 0: unknown)
 };
 
 // Renders AND writes one frame's outputs atomically; returns an Error on failure. It should poll
@@ -83,6 +84,7 @@ struct BatchOptions {
     bool install_signal_handlers = true; // SIGINT/SIGTERM set the cancel flag (restored on return)
     std::atomic<bool>* cancel = nullptr; // optional external cancel flag (tests, embedding)
     std::string host;                    // for the sidecar; default host_name()
+    std::string sidecar_job;             // extra JSON members for every sidecar (`"k": v, ...`, see job_json_member)
     BatchSummary* summary = nullptr;     // optional detailed outcome
 };
 
@@ -96,9 +98,32 @@ int run_batch(const BatchOptions& options, const FrameRenderFn& render);  // no 
 // "1:05" / "1:02:03" for an ETA in seconds ("-" when unknown).
 std::string format_eta(double seconds);
 
-// The sidecar text run_batch writes (one JSON object, newline-terminated).
+// Where and when a frame's sidecar was written, beside its stats.
+struct FrameSidecarInfo {
+    double cpu_seconds = 0.0;  // user + system CPU time of this process during the frame
+    std::string date;          // UTC, ISO 8601 ("2026-12-18T09:20:00Z")
+    std::string exr, preview;  // the frame's outputs (preview empty: none)
+    std::string job;           // BatchOptions::sidecar_job
+};
+
+// The sidecar text run_batch writes (one JSON object, newline-terminated): frame, seconds,
+// render_seconds, spp, rays, mrays_per_s, rejected_samples, peak_rss_mb, host, cpu_seconds, mean_spp,
+// date, exr[, preview], the job members, exit[, error].
 std::string frame_stats_json(int frame, double seconds, const FrameJobResult& r, double peak_rss_mb,
-                             const std::string& host, int exit_status, const std::string& error);
+                             const std::string& host, int exit_status, const std::string& error,
+                             const FrameSidecarInfo& info = {});
+
+// One `"key": "value", ` member for BatchOptions::sidecar_job (the value JSON-escaped); the number
+// and boolean forms write the value bare.
+std::string job_json_member(const std::string& key, const std::string& value);
+std::string job_json_member(const std::string& key, double value);
+std::string job_json_member(const std::string& key, bool value);
+inline std::string job_json_member(const std::string& key, const char* value) { return job_json_member(key, std::string(value)); }
+
+// User + system CPU seconds of this process so far (getrusage).
+double process_cpu_seconds();
+// Now in UTC as ISO 8601 with seconds ("2026-12-18T09:20:00Z").
+std::string utc_now_iso8601();
 
 // Peak resident set size of this process in MiB (getrusage ru_maxrss).
 double peak_rss_mb();

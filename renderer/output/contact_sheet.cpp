@@ -8,7 +8,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <fstream>
+#include <iterator>
 #include <optional>
+#include <random>
 #include <string>
 
 #include "renderer/output/exr_writer.h"
@@ -154,6 +157,28 @@ Expected<void> write_contact_sheet(const std::vector<std::pair<int, fs::path>>& 
         draw_label(sheet, W, H, x0, y0, th, scale, frames[i].first);
     }
     return write_8bit_image(sheet, W, H, 3, out_png);
+}
+
+Expected<std::vector<uint8_t>> thumbnail_png(const fs::path& image, int max_width) {
+    const SourceLoc loc{image.string()};
+    auto src = load_rgb8(image);
+    if (!src) return fail(loc, "cannot read image");
+    const int tw = std::clamp(max_width, 1, src->w);
+    const int th = std::max(1, static_cast<int>((static_cast<int64_t>(tw) * src->h + src->w / 2) / src->w));
+    std::vector<uint8_t> px(static_cast<size_t>(tw) * th * 3, 0);
+    draw_thumbnail(*src, px, tw, 0, 0, tw, th);
+    // OIIO writes PNG to a file: a private temp file, read back and removed.
+    std::random_device rd;
+    const fs::path tmp = fs::temp_directory_path() / ("md3render-thumb-" + std::to_string(rd()) + std::to_string(rd()) + ".png");
+    auto w = write_8bit_image(px, tw, th, 3, tmp);
+    if (!w) return fail(w.error());
+    std::ifstream in(tmp, std::ios::binary);
+    std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    in.close();
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    if (bytes.empty()) return fail(loc, "thumbnail could not be encoded");
+    return bytes;
 }
 
 }  // namespace md3r

@@ -1,6 +1,8 @@
-// renderer/output/contact_sheet.h — one PNG grid of frame thumbnails, each labelled with its frame number.
+// renderer/output/contact_sheet.h — one PNG grid of frame thumbnails, each labelled with its frame number;
+// a single small thumbnail as PNG bytes (for pages that embed it).
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <utility>
 #include <vector>
@@ -16,5 +18,9 @@ namespace md3r {
 // unreadable frame becomes a dark red tile (still labelled); it is an error only if no frame is readable.
 Expected<void> write_contact_sheet(const std::vector<std::pair<int, std::filesystem::path>>& frames,
                                    const std::filesystem::path& out_png, int thumb_width = 160, int columns = 6);
+
+// A box-filtered thumbnail of one image (PNG/JPEG preview or EXR) at most max_width pixels wide
+// (never enlarged), encoded as PNG bytes. An error when the image cannot be read.
+Expected<std::vector<uint8_t>> thumbnail_png(const std::filesystem::path& image, int max_width);
 
 }  // namespace md3r
