@@ -93,6 +93,19 @@ std::string job_members(const RenderArgs& a, const SceneDesc& d, const FramePlan
     return j;
 }
 
+// A rendered frame's stats for the batch runner and its sidecar.
+FrameJobResult job_result(const RenderStats& stats, int spp, const SceneRender& render) {
+    FrameJobResult res;
+    res.seconds = stats.seconds;
+    res.spp = spp;
+    res.rays = stats.rays;
+    res.mrays_per_s = stats.mrays_per_second();
+    res.rejected_samples = stats.rejected_samples;
+    const double pixels = static_cast<double>(render.width) * render.height;
+    res.mean_spp = pixels > 0 ? static_cast<double>(stats.camera_samples) / pixels : 0.0;
+    return res;
+}
+
 // `<output folder>/report.html` of every frame the folder's sidecars record (docs/farm.md); a failure
 // is a warning, never the batch's exit status.
 void write_batch_report(const FramePlan& plan, const BatchSummary& run) {
@@ -177,15 +190,7 @@ int run_render(const RenderArgs& a) {
         out.keep_alpha = keep_alpha;
         out.over_backdrop = over_backdrop;
         if (auto r = write_frame_outputs(*img, out); !r) return fail(r.error());
-        FrameJobResult res;
-        res.seconds = stats.seconds;
-        res.spp = s->settings.spp;
-        res.rays = stats.rays;
-        res.mrays_per_s = stats.mrays_per_second();
-        res.rejected_samples = stats.rejected_samples;
-        const double pixels = static_cast<double>(desc.render.width) * desc.render.height;
-        res.mean_spp = pixels > 0 ? static_cast<double>(stats.camera_samples) / pixels : 0.0;
-        return res;
+        return job_result(stats, s->settings.spp, desc.render);
     };
     BatchSummary summary;
     opts.summary = &summary;
