@@ -23,9 +23,9 @@ table.kv td,table.kv th{padding:2px 10px 2px 0;text-align:left;vertical-align:to
 table.kv th{color:#555;font-weight:normal}
 code{background:#eee;padding:0 3px}
 .grid{display:flex;flex-wrap:wrap;gap:8px}
-figure{margin:0;padding:4px;background:#fff;border:2px solid #ccc;width:min-content}
+figure{margin:0;padding:4px;background:#fff;border:2px solid #ccc;width:min-content;min-width:10em}
 figure.failed{border-color:#c00;background:#fee}figure.missing{border-color:#d80;background:#fff4e0}
-figure img{display:block}
+figure img{display:block;min-width:64px;image-rendering:pixelated}
 .tile{display:flex;align-items:center;justify-content:center;font-weight:bold;color:#900}
 figcaption{font-size:12px;word-break:break-all}
 .bad{color:#c00;font-weight:bold}
