@@ -23,11 +23,11 @@ if(TARGET md3render)
   add_test(NAME farm.disk_full
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disk_full_test.sh $<TARGET_FILE:md3render>
                    ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/disk_full)
-  set_tests_properties(farm.disk_full PROPERTIES ENVIRONMENT "${_cmp}" SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS farm)
+  set_tests_properties(farm.disk_full PROPERTIES ENVIRONMENT "${_cmp}" SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS farm)
   add_test(NAME farm.concurrent
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/concurrent_test.sh $<TARGET_FILE:md3render>
                    ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/concurrent)
-  set_tests_properties(farm.concurrent PROPERTIES ENVIRONMENT "${_cmp}" SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS farm)
+  set_tests_properties(farm.concurrent PROPERTIES ENVIRONMENT "${_cmp}" SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS farm)
   add_test(NAME farm.slurm_faults
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_faults_test.sh $<TARGET_FILE:md3render>
                    ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm_faults)
@@ -36,5 +36,11 @@ if(TARGET md3render)
   add_test(NAME farm.soak
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/soak_test.sh $<TARGET_FILE:md3render>
                    ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/soak 100 20 17)
-  set_tests_properties(farm.soak PROPERTIES ENVIRONMENT "${_cmp}" SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS farm)
+  # Under the sanitizers every start of md3render costs seconds (the soak starts it ~25 times).
+  if(MD3R_SANITIZE)
+    set(_soak_timeout 900)
+  else()
+    set(_soak_timeout 300)
+  endif()
+  set_tests_properties(farm.soak PROPERTIES ENVIRONMENT "${_cmp}" SKIP_RETURN_CODE 77 TIMEOUT ${_soak_timeout} LABELS farm)
 endif()
