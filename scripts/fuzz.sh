@@ -50,7 +50,7 @@ flock -u 9
 #    the unit-test fixtures (make_fuzz_seeds: builder MD3s, zip-builder pk3s, hand-made TGAs), plus
 #    the small synthetic seeds committed in tests/fuzz/seeds/<name>/.
 corpus="$bdir/corpus"
-"$bdir/tests/fuzz/make_fuzz_seeds" "$corpus" >/dev/null
+"$bdir/tests/make_fuzz_seeds" "$corpus" >/dev/null  # built by tests/fuzz/replay.cmake in every build
 pk3s=(); [ -d "$baseoa" ] && for p in "$baseoa"/*.pk3; do [ -f "$p" ] && pk3s+=("$p"); done
 # extract <name> <regex> <max size> <count> [prefix byte]: the <count> smallest matching entries.
 extract() {

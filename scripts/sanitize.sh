@@ -18,10 +18,11 @@ fi
 cmake --build "$bdir" -j "$jobs"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$root/scripts/lsan-suppressions.txt:print_suppressions=0}"
 (cd "$bdir" && ctest --output-on-failure -j "$jobs")
 secs="${MD3R_FUZZ_SMOKE_SECONDS:-20}"
 if [ "$secs" -gt 0 ]; then
-  unset ASAN_OPTIONS UBSAN_OPTIONS  # fuzz.sh sets the fuzzers' own
+  unset ASAN_OPTIONS UBSAN_OPTIONS LSAN_OPTIONS  # fuzz.sh sets the fuzzers' own
   export MD3R_FUZZ_JOBS="${MD3R_FUZZ_JOBS:-$jobs}"  # fuzzers side by side (fuzz.sh caps it at 2)
   "$root/scripts/fuzz-smoke.sh" "$secs" "$bdir"
 fi

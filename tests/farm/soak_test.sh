@@ -82,6 +82,8 @@ for ((k = 1; k <= KILLS; ++k)); do
   echo "kill $k: SIG$sig $when -> exit $rc, $(ls "$WORK/soak" 2>/dev/null | grep -c '\.exr$') frames"
   if [ "$sig" = TERM ] && [ $rc = 143 ] && ! grep -q '^frame ' "$log"; then
     :  # stopped while loading, before the batch (and its signal handling) started: no frame touched
+  elif [ "$sig" = TERM ] && [ $rc = 143 ] && grep -Eq '^Summary: .*; exit 0$' "$log"; then
+    :  # the batch had finished (its summary says exit 0): the signal ended the process after it
   elif [ "$sig" = TERM ] && [ $rc = 143 ]; then
     grep -Eq "Summary: $N frames requested, [0-9]+ rendered, [0-9]+ skipped, [0-9]+ not written;.*exit 143 \(stopped by SIGTERM\)" "$log" ||
       die "run $run (SIGTERM) summary: $(grep Summary "$log")"

@@ -121,6 +121,13 @@ TEST(HostileGltf, ImagesAreNotAllHeldTwiceWhileTheFileIsConverted) {
         json += R"("})";
     }
     std::ofstream(dir / "four.gltf") << json + "]}";
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "AddressSanitizer keeps freed blocks in quarantine: peak RSS is not the reader's own peak";
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+    GTEST_SKIP() << "AddressSanitizer keeps freed blocks in quarantine: peak RSS is not the reader's own peak";
+#endif
+#endif
     if (!reset_peak_rss() || peak_rss_mb() < 0) GTEST_SKIP() << "no /proc/self/clear_refs or VmHWM here";
     const double before_mb = peak_rss_mb();
     Diagnostics d;
