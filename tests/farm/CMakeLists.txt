@@ -5,7 +5,7 @@
 #   farm.disk_full   render into a small tmpfs: ENOSPC names the file, exit 75, no temp file; resume completes
 #   farm.concurrent  two batches write the same frames into one folder at once: never a partial frame
 #   farm.slurm_faults  a task requeued and a task cancelled mid-frame; farm-status lists the missing frames; resubmit
-#   farm.soak        a 100-frame batch killed 20 times (seeded SIGKILL/SIGTERM) and resumed (scripts/soak.sh: 200 frames)
+#   farm.soak        a 200-frame batch killed 20 times (seeded SIGKILL/SIGTERM) and resumed (scripts/soak.sh: 200 frames)
 # All exit 77 (skipped) when what they need is missing (the render command, idiff, Slurm, root).
 if(TARGET md3render)
   # Bit-exact EXR pixel comparison for the scripts (idiff takes most of a second per call).
@@ -35,7 +35,7 @@ if(TARGET md3render)
                        LABELS "farm;slurm" RUN_SERIAL TRUE)
   add_test(NAME farm.soak
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/soak_test.sh $<TARGET_FILE:md3render>
-                   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/soak 100 20 17)
+                   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/soak 200 20 17)
   # Under the sanitizers every start of md3render costs seconds (the soak starts it ~25 times).
   if(MD3R_SANITIZE)
     set(_soak_timeout 900)

@@ -65,7 +65,13 @@ for ((k = 1; k <= KILLS; ++k)); do
   PID=$!
   if [ $((RANDOM % 4)) = 0 ]; then
     when="during start-up"
-    sleep "$(awk -v m=$((RANDOM % (load_ms * 9 / 10 + 1))) 'BEGIN{printf "%.3f", m/1000}')"
+    # A random moment in the reference's start-up, but never past the run's first frame line: a
+    # run's start-up can be shorter than the reference's (warm caches), and at a few ms a frame the
+    # batch would otherwise render dozens of frames before the "start-up" kill.
+    deadline=$(( $(date +%s%3N) + RANDOM % (load_ms * 9 / 10 + 1) ))
+    while kill -0 $PID 2>/dev/null && [ "$(date +%s%3N)" -lt $deadline ] && ! grep -q '^frame ' "$log"; do
+      sleep 0.005
+    done
   else
     target=$((RANDOM % per_run + 1))
     when="after $target frame(s)"
