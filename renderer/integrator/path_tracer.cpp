@@ -93,39 +93,17 @@ SurfaceResult find_surface(const TraceContext& ctx, Ray ray, int depth, const Pa
     return r;
 }
 
-// Nearest area light along the ray (index, distance), -1 if none. `skip`: a light not to test;
-// camera rays pass through lights with visibility.camera off.
-int nearest_area_light(const LightList& lights, const Ray& ray, float& t_out, int skip = -1, bool camera_ray = false) {
-    int best = -1;
-    float best_t = ray.tmax;
-    for (size_t i = 0; i < lights.size(); ++i) {
-        if (lights[i]->infinite() || static_cast<int>(i) == skip) continue;
-        if (camera_ray && !lights[i]->visibility.camera) continue;
-        Ray r = ray;
-        r.tmax = best_t;
-        float t;
-        if (lights[i]->intersect(r, t) && t < best_t) {
-            best_t = t;
-            best = static_cast<int>(i);
-        }
-    }
-    t_out = best_t;
-    return best;
-}
-
-// Fraction of light arriving from `dir` over distance `dist` (0 blocked .. 1 free) from light
-// `target`. Surfaces obey the accel's visibility filters (as for camera and BSDF rays); other area
-// lights block, as they do for BSDF rays; Translucent surfaces attenuate by 1 - alpha.
+// Fraction of light arriving from `dir` over distance `dist` (0 blocked .. 1 free). Surfaces obey
+// the accel's visibility filters (as for camera and BSDF rays); Translucent surfaces attenuate by
+// 1 - alpha. Lights are not occluders: they emit, they do not cast shadows (as in Cycles).
 float transmittance(const TraceContext& ctx, const vec3& origin, const vec3& dir, float dist, float time,
-                    int target, uint64_t& rays) {
+                    uint64_t& rays) {
     Ray ray;
     ray.origin = origin;
     ray.dir = dir;
     ray.tmin = 0.0f;
     ray.tmax = std::isfinite(dist) ? dist * (1.0f - 1e-4f) : kInf;
     ray.time = time;
-    float t_light;
-    if (ctx.any_area_light && nearest_area_light(ctx.scene->lights, ray, t_light, target) >= 0) return 0.0f;
     const Accel& accel = *ctx.scene->accel;
     if (ctx.all_opaque) {
         ++rays;
@@ -178,7 +156,7 @@ DirectSample sample_direct(const TraceContext& ctx, const LightSelector& selecto
     d.ls = d.light->sample_at(sh.p, sh.n, rng.uniform2(dl));
     if (!(d.ls.pdf > 0.0f) || glm::dot(d.ls.wi, sh.ng) <= 0.0f) return d;
     // A light with visibility.shadow off shines through everything: no shadow ray.
-    d.T = d.light->visibility.shadow ? transmittance(ctx, offset_ray_origin(sh.p, sh.ng), d.ls.wi, d.ls.dist, time, li, rays)
+    d.T = d.light->visibility.shadow ? transmittance(ctx, offset_ray_origin(sh.p, sh.ng), d.ls.wi, d.ls.dist, time, rays)
                                      : 1.0f;
     d.valid = true;
     return d;
@@ -319,19 +297,26 @@ vec3 reached_light_weight(const TraceContext& ctx, const LightSelector& selector
     return w * ((v.diffuse ? st.prev_diffuse : vec3(0.0f)) + (v.specular ? vec3(1.0f) - st.prev_diffuse : vec3(0.0f)));
 }
 
-// A ray that found no surface: the area light it reached (index `area`), else the infinite lights
-// (none for camera rays on a transparent film; camera rays skip lights hidden from the camera).
-void add_escaped(const TraceContext& ctx, const LightSelector& selector, int depth, const Ray& ray, int area,
-                 PathState& st, FilmSample& out) {
-    const LightList& lights = ctx.scene->lights;
-    if (area >= 0) {
-        const Light& light = *lights[area];
-        st.L += st.beta * light.radiance(ray.dir) * reached_light_weight(ctx, selector, st, depth, light, ray.dir);
+// Emission of every area light the ray passes before `t_surface` (lights are not occluders, so a
+// ray goes on through them; camera rays skip lights hidden from the camera).
+void add_area_lights(const TraceContext& ctx, const LightSelector& selector, int depth, const Ray& ray,
+                     float t_surface, PathState& st, FilmSample& out) {
+    for (const auto& lp : ctx.scene->lights) {
+        if (lp->infinite() || (depth == 0 && !lp->visibility.camera)) continue;
+        Ray r = ray;
+        r.tmax = std::min(ray.tmax, t_surface);
+        float t;
+        if (!lp->intersect(r, t)) continue;
+        st.L += st.beta * lp->radiance(ray.dir) * reached_light_weight(ctx, selector, st, depth, *lp, ray.dir);
         if (depth == 0) out.alpha = 1.0f;
-        return;
     }
+}
+
+// A ray that found no surface reaches the infinite lights (none for camera rays on a transparent
+// film; camera rays skip lights hidden from the camera).
+void add_escaped(const TraceContext& ctx, const LightSelector& selector, int depth, const Ray& ray, PathState& st) {
     if (depth == 0 && ctx.transparent_background) return;
-    for (const auto& lp : lights)
+    for (const auto& lp : ctx.scene->lights)
         if (lp->infinite() && (depth > 0 || lp->visibility.camera))
             st.L += st.beta * lp->radiance(ray.dir) * reached_light_weight(ctx, selector, st, depth, *lp, ray.dir);
 }
@@ -374,14 +359,12 @@ FilmSample trace_camera_sample(const TraceContext& ctx, const CameraRay& cr, con
     PathState st;
     Ray ray = cr.ray;
     for (int depth = 0;; ++depth) {
-        float t_light = kInf;
-        const int area = nearest_area_light(scene.lights, ray, t_light, -1, depth == 0);
-        Ray sray = ray;
-        sray.tmax = std::min(ray.tmax, t_light);
-        const SurfaceResult sr = find_surface(ctx, sray, depth, rng, depth == 0 ? &cr : nullptr, rays);
+        const SurfaceResult sr = find_surface(ctx, ray, depth, rng, depth == 0 ? &cr : nullptr, rays);
         st.L += st.beta * sr.additive;
+        if (ctx.any_area_light)
+            add_area_lights(ctx, selector, depth, ray, sr.found ? glm::length(sr.sh.p - ray.origin) : kInf, st, out);
         if (!sr.found) {
-            add_escaped(ctx, selector, depth, ray, area, st, out);
+            add_escaped(ctx, selector, depth, ray, st);
             break;
         }
 

@@ -23,7 +23,7 @@ struct TraceContext {
     const RenderScene* scene = nullptr;
     const RenderSettings* settings = nullptr;
     bool all_opaque = true;   // no Translucent material: shadow rays may use Accel::occluded
-    bool any_area_light = false;         // shadow rays test the area lights
+    bool any_area_light = false;         // rays add the emission of the area lights they pass
     bool lobe_limited_lights = false;    // some light reaches only the diffuse or the specular lobes
     bool transparent_background = false; // camera rays that escape add nothing (transparent film, catcher)
     float diff_scale = 1.0f;  // ray-differential scale (1/sqrt(spp), >= 1/8)

@@ -2,8 +2,9 @@
 //
 // All pdfs are per unit solid angle at the shading point. Infinite lights (environments, sun)
 // are reached by rays that miss the scene; area lights (sphere, quad) are analytic shapes that
-// are not in the accel: the integrator intersects them itself (intersect()); an area light blocks
-// camera, BSDF and shadow rays alike, except the shadow ray aimed at it.
+// are not in the accel: the integrator intersects them itself (intersect()) and adds the emission
+// of every light a ray passes before its surface. Lights are not occluders: no light casts a
+// shadow of another light, and a ray goes on through a light (as in Cycles).
 #pragma once
 
 #include <limits>

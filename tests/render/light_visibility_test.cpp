@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "renderer/light/area_lights.h"
+#include "renderer/light/sun.h"
 #include "tests/render/render_test_scene.h"
 
 namespace md3r::test {
@@ -38,10 +39,11 @@ LightVisibility with(bool camera, bool shadow, bool diffuse, bool specular) { re
 TEST(LightVisibility, CameraOffHidesTheDiskAndLeavesEveryOtherPixelBitIdentical) {
     const FrameImage on = render_under_light(lambert(vec3(0.5f)), with(true, true, true, true), 16);
     const FrameImage off = render_under_light(lambert(vec3(0.5f)), with(false, true, true, true), 16);
-    // The disk (centre pixels): the light itself, then the lit ground below it.
-    EXPECT_FLOAT_EQ(pixel(on, "R", 12, 12), kLe);
+    // The disk (centre pixels): the light itself over the lit ground below it (a light is not an
+    // occluder: the camera ray goes on through it), then the lit ground alone, by the same paths.
     EXPECT_LT(pixel(off, "R", 12, 12), 0.2f * kLe);
     EXPECT_GT(pixel(off, "R", 12, 12), 0.0f);
+    EXPECT_NEAR(pixel(on, "R", 12, 12), kLe + pixel(off, "R", 12, 12), 1e-4f);
     // Away from the disk (radius ~4.2 px about the image centre) nothing changed: the same camera
     // rays, the same paths.
     int compared = 0;
@@ -106,6 +108,30 @@ TEST(LightVisibility, DiffuseAndSpecularOnlyLightsAddUpToTheFullLight) {
     const FrameImage lam_specular = render_under_light(lambert(vec3(0.5f)), with(false, true, false, true), 8);
     EXPECT_EQ(channel(lam_both, "R"), channel(lam_diffuse, "R"));
     EXPECT_EQ(region_stats(lam_specular, "R", 0, 0, 24, 24).mean, 0.0);
+}
+
+TEST(LightVisibility, LightsCastNoShadowsSoTheirContributionsAdd) {
+    // A sphere light hidden from the camera hangs between the sun and the ground. Lights are not
+    // occluders: the sun lights the ground through it, so sun + sphere = sun alone + sphere alone.
+    auto render = [](bool sun, bool sphere) {
+        TestScene ts;
+        ts.add(make_ground(0.0f, 20.0f), lambert(vec3(0.5f)));
+        EXPECT_TRUE(ts.commit());
+        if (sun) ts.scene.lights.push_back(std::make_shared<SunLight>(vec3(0, 1, 0), 0.5f, vec3(3.0f)));
+        if (sphere) ts.scene.lights.push_back(sphere_light(with(false, true, true, true), vec3(0.0f, 0.6f, 0.0f)));
+        look(ts.scene.camera, vec3(0.0f, 3.0f, 0.0f), vec3(0.0f), vec3(0, 0, -1), 12.0f);
+        RenderSettings s = box_settings(16, 16, 64);
+        s.max_depth = 1;
+        return ts.render(s);
+    };
+    const Stats both = region_stats(render(true, true), "R", 4, 4, 12, 12);
+    const Stats sun = region_stats(render(true, false), "R", 4, 4, 12, 12);
+    const Stats sphere = region_stats(render(false, true), "R", 4, 4, 12, 12);
+    // The sun alone gives albedo/pi * E = 0.5/pi * 3 under the sphere; a shadow would remove most of it.
+    EXPECT_NEAR(sun.mean, 0.5 / M_PI * 3.0, 0.01);
+    const double err = std::sqrt(both.stderr_ * both.stderr_ + sun.stderr_ * sun.stderr_ + sphere.stderr_ * sphere.stderr_);
+    EXPECT_NEAR(both.mean, sun.mean + sphere.mean, 5.0 * err + 1e-4);
+    EXPECT_GT(sphere.mean, 0.2 * sun.mean) << "the sphere light must matter for the test to mean anything";
 }
 
 }  // namespace md3r::test
