@@ -46,6 +46,9 @@ public:
     float aperture_radius = 0.0f;  // metres; 0 = pinhole
     float focus_distance = 1.0f;   // metres, along the view axis
     float near_clip = 0.01f, far_clip = 1000.0f;  // only for world_to_ndc
+    // Length of the shutter in frames (the poses span it); the motion AOV divides the film
+    // displacement over the shutter by it to give pixels per frame. 0 = instantaneous shutter.
+    float shutter_frames = 1.0f;
 
     CameraPose pose_at(float time) const;
     // True when the camera has one pose for the whole shutter (its frame does not depend on time).

@@ -419,6 +419,8 @@ Expected<FrameImage> render_shot_frame(Shot& shot, int frame, RenderProgress* pr
     scene.camera.width = shot.settings.width;
     scene.camera.height = shot.settings.height;
     scene.camera.focus_distance = mid.focus_distance;
+    scene.camera.shutter_frames =
+        shot.time_samples > 1 ? shot.desc.camera.shutter_close - shot.desc.camera.shutter_open : 0.0f;
     scene.camera.aperture_radius = mid.aperture_radius;
     RenderSettings s = shot.settings;
     s.frame = frame;
@@ -437,7 +439,7 @@ void select_aovs(const SceneOutput& out, FrameImage& image) {
         if (name.rfind("N.", 0) == 0) return has(SceneAov::Normal);
         if (name == "Z") return has(SceneAov::Depth);
         if (name.rfind("id.", 0) == 0) return has(SceneAov::Id);
-        if (name.rfind("motion.", 0) == 0) return has(SceneAov::Motion);
+        if (name.rfind("forward.", 0) == 0 || name.rfind("backward.", 0) == 0) return has(SceneAov::Motion);
         return true;
     };
     std::vector<OutputChannel> kept;

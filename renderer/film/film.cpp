@@ -43,8 +43,9 @@ FrameImage Film::resolve(bool with_spp) const {
     img.height = h_;
     const size_t n = static_cast<size_t>(w_) * h_;
     const char* names[] = {"R", "G", "B", "A", "albedo.R", "albedo.G", "albedo.B", "N.x", "N.y", "N.z",
-                           "Z", "id.object", "id.part", "id.surface", "motion.x", "motion.y"};
-    for (int c = 0; c < 16; ++c) {
+                           "Z", "id.object", "id.part", "id.surface", "forward.u", "forward.v",
+                           "backward.u", "backward.v"};
+    for (int c = 0; c < 18; ++c) {
         OutputChannel ch;
         ch.name = names[c];
         ch.half = c < 10;
@@ -53,6 +54,7 @@ FrameImage Film::resolve(bool with_spp) const {
     }
     for (size_t i = 0; i < n; ++i) {
         const PixelAccum& p = px_[i];
+        img.channels[10].data[i] = kBackgroundDepth;  // until a sample hits
         if (p.weight <= 0.0f) continue;
         const float inv = 1.0f / p.weight;
         float alpha = p.alpha * inv;
@@ -76,12 +78,14 @@ FrameImage Film::resolve(bool with_spp) const {
         img.channels[7].data[i] = nn.x;
         img.channels[8].data[i] = nn.y;
         img.channels[9].data[i] = nn.z;
-        img.channels[10].data[i] = p.depth;
+        if (p.best_d2 < 1e30f) img.channels[10].data[i] = p.depth;
         img.channels[11].data[i] = p.ids[0];
         img.channels[12].data[i] = p.ids[1];
         img.channels[13].data[i] = p.ids[2];
         img.channels[14].data[i] = p.motion.x;
         img.channels[15].data[i] = p.motion.y;
+        img.channels[16].data[i] = -p.motion.x;  // linear motion across the frame: back = -forward
+        img.channels[17].data[i] = -p.motion.y;
     }
     if (with_spp) {
         OutputChannel spp;

@@ -7,9 +7,10 @@
 //
 // Output channels: R,G,B,A (half; RGB premultiplied by coverage as usual for EXR), albedo.R/G/B
 // (half), N.x/N.y/N.z (half, world space, renormalised mean), Z (float, camera-space distance
-// along the view axis; 0 = no hit), id.object/id.part/id.surface (float, id + 1, 0 = background),
-// motion.x/motion.y (float, pixels, film position at shutter close minus open, y down); with
-// adaptive sampling also spp (float, camera samples the pixel received).
+// along the view axis; kBackgroundDepth where no sample hit), id.object/id.part/id.surface
+// (float, id + 1, 0 = background), forward.u/v and backward.u/v (float, pixels per frame, +v up,
+// Nuke's motion layer); with adaptive sampling also spp (float, camera samples the pixel
+// received). docs/aovs.md is the reference for these conventions.
 #pragma once
 
 #include <vector>
@@ -18,6 +19,10 @@
 #include "renderer/core/frame_image.h"
 
 namespace md3r {
+
+// Z of pixels where no camera sample hit a surface: "very far", as Blender's Z pass writes it (a
+// finite value, so Z-based tools never meet an infinity).
+inline constexpr float kBackgroundDepth = 1.0e10f;
 
 // What one camera sample produced.
 struct FilmSample {
@@ -28,7 +33,7 @@ struct FilmSample {
     vec3 normal{0.0f};
     float depth = 0.0f;
     float ids[3] = {0.0f, 0.0f, 0.0f};  // already id + 1
-    vec2 motion{0.0f};
+    vec2 motion{0.0f};       // pixels per frame, +y up (docs/aovs.md)
     // Shadow catcher at the primary hit: direct light with and without occluders (luminance).
     bool catcher = false;
     float catcher_occluded = 0.0f, catcher_unoccluded = 0.0f;

@@ -179,10 +179,13 @@ void record_first_hit(const RenderScene& scene, const SurfaceHit& sh, const vec3
     out.ids[2] = static_cast<float>(m.surface_id + 1u);
     const int K = std::max(m.time_steps(), 1);
     if (K == 1 && scene.camera.is_static()) return;  // nothing moves: the motion is exactly 0
+    if (!(scene.camera.shutter_frames > 0.0f)) return;  // an instantaneous shutter measures no motion
     const vec3 p0 = mesh_point_at_step(m, sh.prim, sh.b1, sh.b2, 0);
     const vec3 p1 = mesh_point_at_step(m, sh.prim, sh.b1, sh.b2, K - 1);
     vec2 f0, f1;
-    if (scene.camera.project(p0, 0.0f, f0) && scene.camera.project(p1, 1.0f, f1)) out.motion = f1 - f0;
+    // Pixels per frame, +y up (docs/aovs.md): film y grows downwards.
+    if (scene.camera.project(p0, 0.0f, f0) && scene.camera.project(p1, 1.0f, f1))
+        out.motion = vec2(f1.x - f0.x, f0.y - f1.y) / scene.camera.shutter_frames;
 }
 
 // Shadow catcher at the primary hit: direct light (luminance) with and without occluders; the film

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 
+#include "renderer/film/film.h"
 #include "renderer/light/environment.h"
 #include "tests/render/render_test_scene.h"
 
@@ -88,9 +89,42 @@ TEST(MotionBlur, MotionVectorIsScreenDisplacementOverShutter) {
     const FrameImage img = ts.render(box_settings(W, H, 4));
     const float half_w = 5.0f * std::tan(glm::radians(fov) / 2) * (float(W) / H);
     const float px_per_m = W / (2.0f * half_w);
-    EXPECT_NEAR(pixel(img, "motion.x", 16, 4), 1.0f * px_per_m, 1e-3);
-    EXPECT_NEAR(pixel(img, "motion.y", 16, 4), 0.0f, 1e-4);
+    EXPECT_NEAR(pixel(img, "forward.u", 16, 4), 1.0f * px_per_m, 1e-3);
+    EXPECT_NEAR(pixel(img, "forward.v", 16, 4), 0.0f, 1e-4);
+    EXPECT_NEAR(pixel(img, "backward.u", 16, 4), -1.0f * px_per_m, 1e-3);
     EXPECT_NEAR(pixel(img, "Z", 16, 4), 5.0f, 1e-3);
+    // The left column never sees the quad: background depth, no motion.
+    EXPECT_EQ(pixel(img, "Z", 0, 4), kBackgroundDepth);
+    EXPECT_EQ(pixel(img, "forward.u", 0, 4), 0.0f);
+}
+
+TEST(MotionBlur, MotionVectorIsPixelsPerFrameWithVUp) {
+    const int W = 8, H = 32;
+    TestScene ts;
+    // A tall quad moving +0.5 m in y (up) over a shutter of half a frame: 1 m per frame.
+    TriangleMesh m;
+    m.allocate(4, 2, false);
+    for (int k = 0; k < 2; ++k) {
+        const float b = -4.0f + 0.5f * k;
+        m.set_position(k, 0, vec3(-10, b, -5));
+        m.set_position(k, 1, vec3(10, b, -5));
+        m.set_position(k, 2, vec3(10, b + 8.0f, -5));
+        m.set_position(k, 3, vec3(-10, b + 8.0f, -5));
+    }
+    m.indices = {0, 1, 2, 0, 2, 3};
+    ts.add(std::move(m), lambert(vec3(0.5f)), true);
+    ASSERT_TRUE(ts.commit());
+    const float fov = 30.0f;
+    look(ts.scene.camera, vec3(0), vec3(0, 0, -1), vec3(0, 1, 0), fov);
+    ts.scene.camera.shutter_frames = 0.5f;
+    const FrameImage img = ts.render(box_settings(W, H, 4));
+    const float px_per_m = H / (2.0f * 5.0f * std::tan(glm::radians(fov) / 2));
+    EXPECT_NEAR(pixel(img, "forward.v", 4, 16), 2.0f * 0.5f * px_per_m, 1e-3);  // up is +v
+    EXPECT_NEAR(pixel(img, "forward.u", 4, 16), 0.0f, 1e-4);
+    EXPECT_NEAR(pixel(img, "backward.v", 4, 16), -2.0f * 0.5f * px_per_m, 1e-3);
+    // An instantaneous shutter measures no motion.
+    ts.scene.camera.shutter_frames = 0.0f;
+    EXPECT_EQ(pixel(ts.render(box_settings(W, H, 4)), "forward.v", 4, 16), 0.0f);
 }
 
 }  // namespace md3r::test

@@ -51,7 +51,8 @@ TEST(CliRender, TurntableRendersEveryFrameAndTheCharacterStaysInFrame) {
         EXPECT_EQ(img->width, 40);
         EXPECT_GT(centre_mean(*img, "A"), 0.05f) << "character left the frame at " << f;
         ASSERT_NE(img->find("Z"), nullptr);
-        ASSERT_NE(img->find("motion.x"), nullptr);
+        ASSERT_NE(img->find("forward.u"), nullptr);
+        ASSERT_NE(img->find("backward.v"), nullptr);
         EXPECT_TRUE(std::filesystem::exists(dir / (std::string(name).substr(0, 7) + ".png")));
         frames.push_back(std::move(*img));
     }
@@ -87,7 +88,7 @@ TEST(CliRender, MotionBlurStillHasIntermediateAlphaAndAClosedShutterMatchesK1) {
     EXPECT_EQ(channel(closed, "R").data, channel(k1, "R").data);
     // Motion vectors are non-zero where the limbs move.
     float max_motion = 0;
-    for (float m : channel(k9, "motion.x").data) max_motion = std::max(max_motion, std::abs(m));
+    for (float m : channel(k9, "forward.u").data) max_motion = std::max(max_motion, std::abs(m));
     EXPECT_GT(max_motion, 0.5f);
 }
 
