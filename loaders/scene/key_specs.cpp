@@ -29,6 +29,7 @@ const std::vector<KeySpec>& scene_key_specs() {
         {"render.exposure", "float", "0.0", "exposure in stops applied to previews (-20..20)"},
         {"output.path", "string", "\"out/frame.####.exr\"", "EXR path pattern, #### or %04d = frame number"},
         {"output.preview", "bool", "true", "also write a PNG preview per frame"},
+        {"output.view", "string", "\"standard\"", "previews' view transform: standard (sRGB, clipped) or filmic (docs/aovs.md)"},
         {"output.preview_path", "string", "output.path with .png", "PNG preview path pattern"},
         {"output.aovs", "[string]", "all", "AOVs to write: albedo, normal, depth, id, motion"},
         {"frames.range", "string", "\"1-1\"", "frame range \"A-B\" or \"N\" (exclusive with start/end)"},

@@ -166,6 +166,7 @@ void parse_output(TableReader& r, const SceneFrames& frames, SceneOutput& out) {
         path_ok = true;
     }
     r.get_bool("preview", out.preview);
+    r.get_enum("view", out.view, {{"standard", SceneView::Standard}, {"filmic", SceneView::Filmic}});
     std::string preview;
     if (r.get_string("preview_path", preview)) {
         if (check_pattern("preview_path", preview, ".png")) out.preview_path = preview;

@@ -50,6 +50,7 @@ struct SceneRender {
 };
 
 enum class SceneAov { Albedo, Normal, Depth, Id, Motion };
+enum class SceneView { Standard, Filmic };
 
 struct SceneOutput {
     SourceLoc loc;
@@ -57,6 +58,7 @@ struct SceneOutput {
     bool preview = true;
     std::filesystem::path preview_path = "out/frame.####.png";
     std::vector<SceneAov> aovs = {SceneAov::Albedo, SceneAov::Normal, SceneAov::Depth, SceneAov::Id, SceneAov::Motion};
+    SceneView view = SceneView::Standard;  // previews' tone curve (the EXR stays linear)
 };
 
 // Scene time of frame f is f / fps seconds.

@@ -189,6 +189,7 @@ int run_render(const RenderArgs& a) {
         out.exposure = desc.render.exposure;
         out.keep_alpha = keep_alpha;
         out.over_backdrop = over_backdrop;
+        out.view = desc.output.view == SceneView::Filmic ? ViewTransform::Filmic : ViewTransform::Standard;
         if (auto r = write_frame_outputs(*img, out); !r) return fail(r.error());
         return job_result(stats, s->settings.spp, desc.render);
     };

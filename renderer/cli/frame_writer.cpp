@@ -15,6 +15,7 @@ Expected<void> write_frame_outputs(const FrameImage& image, const FrameOutputs& 
         p.exposure = out.exposure;
         p.keep_alpha = out.keep_alpha && !out.over_backdrop;
         if (out.over_backdrop) p.background = vec3(kPreviewBackdrop);
+        p.view = out.view;
         if (auto r = write_preview(image, out.preview, p); !r) return fail(r.error());
     }
     return {};

@@ -6,6 +6,7 @@
 
 #include "loaders/base/expected.h"
 #include "renderer/core/frame_image.h"
+#include "renderer/output/view_transform.h"
 
 namespace md3r::cli {
 
@@ -15,6 +16,7 @@ struct FrameOutputs {
     float exposure = 0.0f;
     bool keep_alpha = false;          // PNG keeps the film's alpha (transparent film)
     bool over_backdrop = false;       // preview = the frame composited over kPreviewBackdrop (shadow catcher)
+    ViewTransform view = ViewTransform::Standard;  // the preview's tone curve
 };
 
 Expected<void> write_frame_outputs(const FrameImage& image, const FrameOutputs& out);

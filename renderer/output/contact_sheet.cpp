@@ -35,14 +35,30 @@ struct Rgb8 {
     std::vector<uint8_t> px;  // 3 per pixel
 };
 
-std::optional<Rgb8> load_rgb8(const fs::path& p) {
+// The backdrop of source pixel (x, y), display-encoded: checker squares are `square` pixels.
+vec3 backdrop_encoded(const ContactSheetOptions& o, int x, int y, int square) {
+    vec3 lin = o.backdrop;
+    if (o.checker) lin = vec3(((x / square + y / square) & 1) ? kCheckerLight : kCheckerDark);
+    return vec3(view_encode(lin.r, ViewTransform::Standard), view_encode(lin.g, ViewTransform::Standard),
+                view_encode(lin.b, ViewTransform::Standard));
+}
+
+// Checker squares of about 8 thumbnail pixels, in source pixels.
+int checker_square(int src_w, int thumb_w) { return std::max(1, src_w * 8 / std::max(thumb_w, 1)); }
+
+std::optional<Rgb8> load_rgb8(const fs::path& p, const ContactSheetOptions& sheet = {}) {
     std::string ext = p.extension().string();
     for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (ext == ".exr") {
         auto fb = read_exr(p);
         if (!fb) return std::nullopt;
+        PreviewOptions po;
+        po.background = sheet.backdrop;
+        po.checker = sheet.checker;
+        po.checker_size = checker_square(fb->width, sheet.thumb_width);
+        po.view = sheet.view;
         int nch = 0;
-        auto px = preview_pixels(*fb, PreviewOptions{}, nch);
+        auto px = preview_pixels(*fb, po, nch);
         if (!px || nch != 3) return std::nullopt;
         return Rgb8{fb->width, fb->height, std::move(*px)};
     }
@@ -55,9 +71,17 @@ std::optional<Rgb8> load_rgb8(const fs::path& p) {
     auto rgba = read_image_file(p, o);
     if (!rgba) return std::nullopt;
     Rgb8 img{rgba->width, rgba->height, std::vector<uint8_t>(static_cast<size_t>(rgba->width) * rgba->height * 3)};
-    for (size_t i = 0, n = static_cast<size_t>(rgba->width) * rgba->height; i < n; ++i)
-        for (int c = 0; c < 3; ++c)
-            img.px[3 * i + c] = static_cast<uint8_t>(std::lround(std::clamp(rgba->pixels[4 * i + c], 0.0f, 1.0f) * 255.0f));
+    const int square = checker_square(rgba->width, sheet.thumb_width);
+    for (size_t i = 0, n = static_cast<size_t>(rgba->width) * rgba->height; i < n; ++i) {
+        const float a = std::clamp(rgba->pixels[4 * i + 3], 0.0f, 1.0f);
+        const vec3 bg = a < 1.0f ? backdrop_encoded(sheet, static_cast<int>(i % rgba->width),
+                                                    static_cast<int>(i / rgba->width), square)
+                                 : vec3(0.0f);
+        for (int c = 0; c < 3; ++c) {
+            const float v = std::clamp(rgba->pixels[4 * i + c], 0.0f, 1.0f) * a + bg[c] * (1.0f - a);
+            img.px[3 * i + c] = static_cast<uint8_t>(std::lround(v * 255.0f));
+        }
+    }
     return img;
 }
 
@@ -119,8 +143,10 @@ void draw_label(std::vector<uint8_t>& sheet, int sheet_w, int sheet_h, int tile_
 }  // namespace
 
 Expected<void> write_contact_sheet(const std::vector<std::pair<int, fs::path>>& frames, const fs::path& out_png,
-                                   int thumb_width, int columns) {
+                                   const ContactSheetOptions& options) {
     const SourceLoc loc{out_png.string()};
+    const int thumb_width = options.thumb_width;
+    int columns = options.columns;
     if (frames.empty()) return fail(loc, "contact sheet needs at least one frame");
     if (thumb_width < 8 || thumb_width > 4096) return fail(loc, "thumbnail width must be in [8, 4096]");
     if (columns < 1) return fail(loc, "contact sheet needs at least one column");
@@ -136,7 +162,7 @@ Expected<void> write_contact_sheet(const std::vector<std::pair<int, fs::path>>& 
     auto tile_x = [&](size_t i) { return kPad + static_cast<int>(i % columns) * (thumb_width + kPad); };
     auto tile_y = [&](size_t i) { return kPad + static_cast<int>(i / columns) * (th + kPad); };
     for (size_t i = 0; i < frames.size(); ++i) {
-        std::optional<Rgb8> img = load_rgb8(frames[i].second);
+        std::optional<Rgb8> img = load_rgb8(frames[i].second, options);
         if (!img) continue;
         if (!th) {
             th = std::max(1, static_cast<int>((static_cast<int64_t>(thumb_width) * img->h + img->w / 2) / img->w));

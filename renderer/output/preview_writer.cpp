@@ -11,16 +11,18 @@
 #include <cmath>
 
 #include "renderer/output/atomic_file.h"
+#include "renderer/output/view_transform.h"
 
 namespace md3r {
 namespace {
 
 namespace fs = std::filesystem;
 
-float encode_srgb(float v) {
-    if (!(v > 0.0f)) return 0.0f;  // also NaN
-    if (v >= 1.0f) return 1.0f;
-    return v <= 0.0031308f ? v * 12.92f : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
+// The backdrop behind pixel (x, y): the colour, or a checkerboard of two greys.
+vec3 backdrop_at(const PreviewOptions& opt, size_t x, size_t y) {
+    if (!opt.checker) return opt.background;
+    const size_t s = static_cast<size_t>(std::max(opt.checker_size, 1));
+    return ((x / s + y / s) & 1u) ? vec3(kCheckerLight) : vec3(kCheckerDark);
 }
 
 uint8_t quantise(float v) { return static_cast<uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); }
@@ -52,11 +54,12 @@ Expected<std::vector<uint8_t>> preview_pixels(const FrameImage& fb, const Previe
         float alpha = a ? a->data[i] : 1.0f;
         alpha = std::isfinite(alpha) ? std::clamp(alpha, 0.0f, 1.0f) : 1.0f;
         uint8_t* o = out.data() + i * channels;
+        const vec3 bg = opt.keep_alpha ? vec3(0.0f) : backdrop_at(opt, i % fb.width, i / fb.width);
         for (int c = 0; c < 3; ++c) {
             float v = ch[c]->data[i] * gain;  // premultiplied
             if (opt.keep_alpha) v = alpha > 0.0f ? v / alpha : 0.0f;
-            else v += opt.background[c] * (1.0f - alpha);
-            o[c] = quantise(encode_srgb(v));
+            else v += bg[c] * (1.0f - alpha);
+            o[c] = quantise(view_encode(v, opt.view));
         }
         if (opt.keep_alpha) o[3] = quantise(alpha);
     }

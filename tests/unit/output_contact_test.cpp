@@ -66,7 +66,7 @@ TEST(OutputContactSheet, GridOfThumbnailsWithLabelsAndMissingTiles) {
     ASSERT_TRUE(write_exr(solid(40, 20, vec3(0, 0, 1)), dir / "f9.exr").ok());
     std::vector<std::pair<int, std::filesystem::path>> frames = {
         {7, dir / "f7.png"}, {8, dir / "f8.png"}, {9, dir / "f9.exr"}, {10, dir / "missing.png"}};
-    auto r = write_contact_sheet(frames, dir / "sheet.png", 20, 2);
+    auto r = write_contact_sheet(frames, dir / "sheet.png", {20, 2});
     ASSERT_TRUE(r.ok()) << r.error().str();
 
     const Sheet sheet = read_sheet(dir / "sheet.png");
@@ -90,8 +90,8 @@ TEST(OutputContactSheet, GridOfThumbnailsWithLabelsAndMissingTiles) {
 
 TEST(OutputContactSheet, FailsWhenNothingIsReadable) {
     const auto dir = test::scratch_dir("output_contact_none");
-    EXPECT_FALSE(write_contact_sheet({{1, dir / "a.png"}}, dir / "s.png", 32, 4).ok());
-    EXPECT_FALSE(write_contact_sheet({}, dir / "s.png", 32, 4).ok());
+    EXPECT_FALSE(write_contact_sheet({{1, dir / "a.png"}}, dir / "s.png", {32, 4}).ok());
+    EXPECT_FALSE(write_contact_sheet({}, dir / "s.png", {32, 4}).ok());
     EXPECT_FALSE(std::filesystem::exists(dir / "s.png"));
 }
 
@@ -117,7 +117,7 @@ TEST(OutputContactSheet, FramesOverTheReadLimitsAreMissingTilesNotAllocations) {
     EXPECT_NE(huge.error().str().find("EXR too large to read"), std::string::npos) << huge.error().str();
 
     auto r = write_contact_sheet({{1, dir / "ok.png"}, {2, dir / "wide.png"}, {3, dir / "wide.exr"}},
-                                 dir / "sheet.png", 20, 3);
+                                 dir / "sheet.png", {20, 3});
     ASSERT_TRUE(r.ok()) << r.error().str();
     const Sheet sheet = read_sheet(dir / "sheet.png");
     ASSERT_EQ(sheet.W, 3 * (20 + 4) + 4);
@@ -164,7 +164,7 @@ TEST(OutputContactSheet, HostileHeadersAreRefusedBeforeTheirPixelsAreAllocated) 
     std::ofstream(dir / "text.png", std::ios::binary)
         << png_header(1, 1, std::string("\x70\x69\x63\x2a", 4) + "tEXtCreation Time");
     const double before = peak_rss_mb();
-    auto r = write_contact_sheet({{1, dir / "huge.png"}, {2, dir / "ok.png"}, {3, dir / "text.png"}}, dir / "sheet.png", 20, 3);
+    auto r = write_contact_sheet({{1, dir / "huge.png"}, {2, dir / "ok.png"}, {3, dir / "text.png"}}, dir / "sheet.png", {20, 3});
     ASSERT_TRUE(r.ok()) << r.error().str();
     EXPECT_LT(peak_rss_mb() - before, 64.0) << "reading the hostile headers allocated their declared sizes";
     const Sheet sheet = read_sheet(dir / "sheet.png");
@@ -174,4 +174,28 @@ TEST(OutputContactSheet, HostileHeadersAreRefusedBeforeTheirPixelsAreAllocated) 
 }
 
 }  // namespace
+TEST(OutputContactSheet, TransparentFramesShowOverTheChosenBackdrop) {
+    // A shadow catcher's empty floor: black, alpha 0. Over the default grey it must not be black.
+    const auto dir = test::scratch_dir("output_contact_backdrop");
+    FrameImage clear = solid(64, 32, vec3(0.0f));
+    clear.channels.push_back({"A", true, std::vector<float>(64 * 32, 0.0f)});
+    ASSERT_TRUE(write_exr(clear, dir / "c.exr").ok());
+    auto sheet_of = [&](const ContactSheetOptions& o) {
+        EXPECT_TRUE(write_contact_sheet({{1, dir / "c.exr"}}, dir / "s.png", o).ok());
+        return read_sheet(dir / "s.png");
+    };
+    const int grey = 118;  // sRGB encoding of 0.18
+    EXPECT_EQ(sheet_of({32, 1}).at(30, 6), (std::array<int, 3>{grey, grey, grey}));
+    ContactSheetOptions black{32, 1};
+    black.backdrop = vec3(0.0f);
+    EXPECT_EQ(sheet_of(black).at(30, 6), (std::array<int, 3>{0, 0, 0}));
+    ContactSheetOptions checker{32, 1};
+    checker.checker = true;
+    const Sheet c = sheet_of(checker);
+    // Squares of 8 thumbnail pixels: the tile's first square is dark (0.10 → 89), the next light (0.30 → 149).
+    EXPECT_EQ(c.at(4 + 3, 4 + 1), (std::array<int, 3>{89, 89, 89}));
+    EXPECT_EQ(c.at(4 + 11, 4 + 1), (std::array<int, 3>{149, 149, 149}));
+    EXPECT_EQ(c.at(4 + 11, 4 + 9), (std::array<int, 3>{89, 89, 89}));
+}
+
 }  // namespace md3r

@@ -112,4 +112,28 @@ TEST(OutputPreview, JpegByExtensionAndErrors) {
 }
 
 }  // namespace
+TEST(ViewTransform, StandardIsExactSrgbAndFilmicRollsOffWithoutClipping) {
+    for (double v : {0.0, 0.002, 0.05, 0.18, 0.5, 1.0})
+        EXPECT_NEAR(view_encode(static_cast<float>(v), ViewTransform::Standard), std::clamp(ref_linear_to_srgb(v), 0.0, 1.0), 1e-6);
+    EXPECT_EQ(view_encode(4.0f, ViewTransform::Standard), 1.0f);
+    // Filmic: middle grey shows at about sRGB 105, 1.0 is not white yet, 16 is nearly white.
+    EXPECT_NEAR(view_encode(0.18f, ViewTransform::Filmic) * 255.0f, 105.0f, 1.5f);
+    EXPECT_LT(view_encode(1.0f, ViewTransform::Filmic), 0.9f);
+    EXPECT_GT(view_encode(8.0f, ViewTransform::Filmic), 0.97f);
+    EXPECT_EQ(view_encode(16.0f, ViewTransform::Filmic), 1.0f);
+    float prev = -1.0f;  // strictly increasing from 1e-4 up to where it reaches white (12.07)
+    for (float x = 1e-4f; x < 12.0f; x *= 1.2f) {
+        const float y = view_encode(x, ViewTransform::Filmic);
+        EXPECT_GT(y, prev) << x;
+        prev = y;
+    }
+    for (ViewTransform v : {ViewTransform::Standard, ViewTransform::Filmic}) {
+        EXPECT_EQ(view_encode(std::nanf(""), v), 0.0f);
+        EXPECT_EQ(view_encode(-1.0f, v), 0.0f);
+        EXPECT_EQ(view_encode(INFINITY, v), 1.0f);
+    }
+    EXPECT_EQ(parse_view("filmic"), ViewTransform::Filmic);
+    EXPECT_FALSE(parse_view("Filmic").has_value());
+}
+
 }  // namespace md3r
