@@ -11,15 +11,14 @@
 #include "renderer/cli/asset_options.h"
 #include "renderer/cli/command_registry.h"
 #include "renderer/cli/frame_writer.h"
+#include "renderer/cli/report_writer.h"
 #include "renderer/cli/scene_shot.h"
 #include "renderer/cli/warnings.h"
-#include "renderer/farm/batch_report.h"
 #include "renderer/farm/batch_runner.h"
 #include "renderer/farm/farm_env.h"
 #include "renderer/farm/farm_paths.h"
 #include "renderer/farm/frame_pattern.h"
 #include "renderer/farm/frame_range.h"
-#include "renderer/farm/report_html.h"
 
 namespace md3r::cli {
 
@@ -106,17 +105,6 @@ FrameJobResult job_result(const RenderStats& stats, int spp, const SceneRender& 
     return res;
 }
 
-// `<output folder>/report.html` of every frame the folder's sidecars record (docs/farm.md); a failure
-// is a warning, never the batch's exit status.
-void write_batch_report(const FramePlan& plan, const BatchSummary& run) {
-    const std::filesystem::path page = plan.exr_pattern.parent_path() / "report.html";
-    auto report = load_batch_report(plan.exr_pattern);
-    if (report) report->skipped = run.skipped;
-    Expected<void> written = report ? write_report_html(*report, page) : Expected<void>(fail(report.error()));
-    if (written) std::cout << "report: " << page.string() << std::endl;
-    else std::cerr << "md3render render: warning: batch report not written: " << written.error().str() << "\n";
-}
-
 int run_render(const RenderArgs& a) {
     SceneDesc desc;
     if (!load_scene(a, desc)) return kExitUsage;
@@ -196,7 +184,7 @@ int run_render(const RenderArgs& a) {
     BatchSummary summary;
     opts.summary = &summary;
     const int status = run_batch(opts, render_one);
-    if (!a.no_report) write_batch_report(plan, summary);
+    if (!a.no_report) write_batch_report_page(plan.exr_pattern, summary.skipped, "render");
     return status;
 }
 

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "renderer/cli/command_registry.h"
+#include "renderer/cli/report_writer.h"
 #include "renderer/farm/farm_paths.h"
 #include "renderer/farm/farm_status.h"
 #include "renderer/farm/frame_range.h"
@@ -84,7 +85,9 @@ int run_submit(const SubmitArgs& a) {
     w.wait = true;
     w.timeout_seconds = a.timeout;
     w.release_requeued = a.release_requeued;
-    return farm_status(w, std::cout, std::cerr);
+    const int status = farm_status(w, std::cout, std::cerr);
+    write_batch_report_page(plan->exr_pattern, std::nullopt, "submit");
+    return status;
 }
 
 }  // namespace

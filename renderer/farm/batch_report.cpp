@@ -3,6 +3,8 @@
 #include "renderer/farm/batch_report.h"
 
 #include <algorithm>
+#include <ctime>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <numeric>
@@ -259,6 +261,53 @@ fs::path default_preview(const fs::path& exr, const std::string& preview_pattern
 
 }  // namespace
 
+std::optional<int64_t> parse_utc_date(const std::string& date) {
+    std::tm tm{};
+    int y, mo, d, h, mi, s;
+    char z = 0;
+    if (std::sscanf(date.c_str(), "%4d-%2d-%2dT%2d:%2d:%2d%c", &y, &mo, &d, &h, &mi, &s, &z) != 7 || z != 'Z')
+        return std::nullopt;
+    if (mo < 1 || mo > 12 || d < 1 || d > 31 || h > 23 || mi > 59 || s > 60) return std::nullopt;
+    tm.tm_year = y - 1900;
+    tm.tm_mon = mo - 1;
+    tm.tm_mday = d;
+    tm.tm_hour = h;
+    tm.tm_min = mi;
+    tm.tm_sec = s;
+    return static_cast<int64_t>(timegm(&tm));
+}
+
+namespace {
+
+// ETA of the missing frames from the dated rendered ones (see BatchReport::eta_seconds).
+void estimate_eta(BatchReport& r) {
+    r.eta_seconds.reset();
+    r.eta_date.clear();
+    if (r.missing == 0) return;
+    double start = 0.0, end = 0.0;
+    int dated = 0;
+    for (const auto& f : r.frames) {
+        if (f.status != ReportFrame::Status::Rendered || !f.has_stats) continue;
+        const auto t = parse_utc_date(f.date);
+        if (!t) continue;
+        const double done = static_cast<double>(*t);
+        start = dated ? std::min(start, done - f.seconds) : done - f.seconds;
+        end = dated ? std::max(end, done) : done;
+        ++dated;
+    }
+    if (dated == 0) return;
+    const double elapsed = std::max(end - start, 1.0);  // dates have whole seconds
+    r.eta_seconds = r.missing * elapsed / dated;
+    const std::time_t at = static_cast<std::time_t>(end + *r.eta_seconds);
+    char buf[32];
+    std::tm tm{};
+    gmtime_r(&at, &tm);
+    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    r.eta_date = buf;
+}
+
+}  // namespace
+
 void summarise_report(BatchReport& r) {
     r.requested = static_cast<int>(r.frames.size());
     r.rendered = r.failed = r.missing = r.rendered_without_stats = 0;
@@ -279,6 +328,7 @@ void summarise_report(BatchReport& r) {
     r.mrays_per_s = summarise_metric(ok, &ReportFrame::mrays_per_s);
     r.peak_rss_mb = summarise_metric(ok, &ReportFrame::peak_rss_mb);
     r.spp = summarise_metric(ok, &ReportFrame::spp);
+    estimate_eta(r);
 }
 
 namespace {

@@ -67,6 +67,12 @@ struct BatchReport {
                                          // (render sets it; sidecars cannot tell, a skipped frame keeps its old one)
     double frame_seconds = 0.0, cpu_seconds = 0.0;  // sums over the frames with stats
     MetricSummary seconds, mrays_per_s, peak_rss_mb, spp;
+    // While frames are missing: the time the missing ones would take at the batch's throughput so
+    // far (rendered frames per wall-clock second from the first frame's start to the newest
+    // sidecar's date, so parallel tasks count), and the UTC date that gives. Empty when nothing is
+    // missing or no rendered frame is dated.
+    std::optional<double> eta_seconds;
+    std::string eta_date;
     const ReportFrame* find(int frame) const;
 };
 
@@ -79,6 +85,9 @@ Expected<BatchReport> load_batch_report(const std::filesystem::path& pattern_or_
 
 // Counts and metric summaries of `r.frames` (load_batch_report calls it; exposed for tests).
 void summarise_report(BatchReport& r);
+
+// Seconds since 1970 of a sidecar date ("2026-12-18T11:57:25Z"); empty when it is not one.
+std::optional<int64_t> parse_utc_date(const std::string& date);
 
 // The lower median of values and its index into values (values not empty).
 std::pair<double, size_t> lower_median(const std::vector<double>& values);

@@ -92,6 +92,9 @@ void write_summary(std::ostringstream& o, const BatchReport& r) {
     else row(o, "skipped", "not recorded by sidecars (a resumed frame keeps its earlier sidecar)", "skipped");
     row(o, "failed", r.failed ? "<span class=\"bad\">" + std::to_string(r.failed) + "</span>" : "0", "failed");
     row(o, "missing (not written)", std::to_string(r.missing), "missing");
+    if (r.eta_seconds)
+        row(o, "ETA of the missing frames (if the batch is still running)",
+            duration(*r.eta_seconds) + " at this batch's pace, about " + r.eta_date, "eta");
     row(o, "total frame time", duration(r.frame_seconds), "total-time");
     row(o, "total CPU time", duration(r.cpu_seconds), "cpu-time");
     if (r.seconds.count > 0)

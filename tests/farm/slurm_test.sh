@@ -58,6 +58,9 @@ echo "job $JOB done in $(($(date +%s) - START)) s"
 [ -e "$WORK/failed-once" ] || die "the flaky chunk never ran"
 grep -q "restarts 1" "$WORK/submit.out" || die "no task shows a requeue (restarts 1)"
 grep -q "frames: 6/6 written" "$WORK/submit.out" || die "not every frame reported written"
+# submit --wait writes the batch report of the whole array when it is done.
+grep -q "^report: $WORK/farm/report.html" "$WORK/submit.out" || die "submit --wait wrote no report"
+grep -q '<td id="rendered">6</td>' "$WORK/farm/report.html" || die "the report does not count 6 rendered frames"
 ls "$WORK"/logs/md3render_"${JOB}"_*.log >/dev/null 2>&1 || die "no per-task logs md3render_${JOB}_<task>.log"
 grep -q "Progress: 100%" "$WORK"/logs/md3render_"${JOB}"_0.log || die "task log has no Progress lines"
 for f in 1 2 3 4 5 6; do

@@ -138,6 +138,42 @@ TEST(CliReport, ModelOfAPartialBatchFromRealSidecars) {
     EXPECT_EQ(wider->missing, 3);
 }
 
+TEST(CliReport, EtaOfTheMissingFramesFollowsTheBatchsPace) {
+    // Two parallel tasks: frames 1 and 2 (10 s each) end at 12:00:10, frame 3 (10 s) at 12:00:20,
+    // frame 4 has failed and 5-10 are missing: 3 frames in 20 s of wall clock, so 6 more take 40 s.
+    EXPECT_EQ(parse_utc_date("1970-01-01T00:01:40Z"), 100);
+    EXPECT_FALSE(parse_utc_date("2026-12-18 12:00:00").has_value());
+    EXPECT_FALSE(parse_utc_date("2026-13-18T12:00:00Z").has_value());
+    BatchReport r;
+    auto frame = [&](int n, ReportFrame::Status st, const std::string& date) {
+        ReportFrame f;
+        f.frame = n;
+        f.status = st;
+        f.has_stats = !date.empty();
+        f.seconds = 10.0;
+        f.date = date;
+        r.frames.push_back(f);
+    };
+    frame(1, ReportFrame::Status::Rendered, "2026-12-18T12:00:10Z");
+    frame(2, ReportFrame::Status::Rendered, "2026-12-18T12:00:10Z");
+    frame(3, ReportFrame::Status::Rendered, "2026-12-18T12:00:20Z");
+    frame(4, ReportFrame::Status::Failed, "2026-12-18T12:00:15Z");
+    for (int n = 5; n <= 10; ++n) frame(n, ReportFrame::Status::Missing, "");
+    summarise_report(r);
+    ASSERT_TRUE(r.eta_seconds.has_value());
+    EXPECT_DOUBLE_EQ(*r.eta_seconds, 6 * 20.0 / 3);
+    EXPECT_EQ(r.eta_date, "2026-12-18T12:01:00Z");
+    // Nothing missing: no ETA; nothing dated: no ETA.
+    for (auto& f : r.frames)
+        if (f.status == ReportFrame::Status::Missing) f.status = ReportFrame::Status::Failed;
+    summarise_report(r);
+    EXPECT_FALSE(r.eta_seconds.has_value());
+    BatchReport undated;
+    undated.frames = {ReportFrame{}};
+    summarise_report(undated);
+    EXPECT_FALSE(undated.eta_seconds.has_value());
+}
+
 TEST(CliReport, PageOfAPartialBatchIsValidAndShowsEveryFrame) {
     MD3R_REQUIRE_BASEOA();
     auto dir = test::scratch_dir("cli_report_page");
@@ -146,6 +182,7 @@ TEST(CliReport, PageOfAPartialBatchIsValidAndShowsEveryFrame) {
     const std::string automatic = test::read_text(dir / "report.html");
     EXPECT_NE(automatic.find("<td id=\"requested\">4</td>"), std::string::npos);
     EXPECT_NE(automatic.find("<li id=\"failure-3\">"), std::string::npos);
+    EXPECT_NE(automatic.find("<td id=\"eta\">"), std::string::npos);  // frame 4 is missing
     EXPECT_NE(automatic.find("<td id=\"skipped\">0</td>"), std::string::npos);  // the run knows it skipped none
     const fs::path page = dir / "page.html";
     auto r = test::run_command(exe() + " report " + test::shell_quote(dir / "t.####.exr") + " --out " + test::shell_quote(page));
