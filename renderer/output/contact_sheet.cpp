@@ -50,7 +50,12 @@ std::optional<Rgb8> load_rgb8(const fs::path& p, const ContactSheetOptions& shee
     std::string ext = p.extension().string();
     for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (ext == ".exr") {
-        auto fb = read_exr(p);
+        // Only the beauty, at most an 8K frame's worth: a frame's AOVs and Cryptomatte layers
+        // would take many times the memory of what a thumbnail shows.
+        ExrReadOptions ro;
+        ro.channels = {"R", "G", "B", "A"};
+        ro.max_samples = 4 * kMaxInputPixels;
+        auto fb = read_exr(p, ro);
         if (!fb) return std::nullopt;
         PreviewOptions po;
         po.background = sheet.backdrop;

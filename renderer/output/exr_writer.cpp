@@ -2,6 +2,8 @@
 // project that includes OpenEXR headers; every OpenEXR exception is caught here.
 #include "renderer/output/exr_writer.h"
 
+#include <algorithm>
+
 #include <Imath/ImathBox.h>
 #include <Imath/ImathMatrix.h>
 #include <Imath/half.h>
@@ -149,7 +151,7 @@ Expected<void> write_exr(const FrameImage& fb, const fs::path& path, const ExrOp
     });
 }
 
-Expected<FrameImage> read_exr(const fs::path& path) {
+Expected<FrameImage> read_exr(const fs::path& path, const ExrReadOptions& options) {
     const SourceLoc loc{path.string()};
     try {
         Imf::InputFile in(path.c_str());
@@ -159,9 +161,13 @@ Expected<FrameImage> read_exr(const fs::path& path) {
         const int64_t hh = static_cast<int64_t>(dw.max.y) - dw.min.y + 1;
         if (w <= 0 || hh <= 0 || w > 65536 || hh > 65536)
             return fail(loc, "EXR data window " + std::to_string(w) + "x" + std::to_string(hh) + " not supported");
+        auto wanted = [&](const char* name) {
+            return options.channels.empty() ||
+                   std::find(options.channels.begin(), options.channels.end(), name) != options.channels.end();
+        };
         size_t nch = 0;
-        for (auto it = h.channels().begin(); it != h.channels().end(); ++it) ++nch;
-        if (static_cast<uint64_t>(w) * hh * nch > (1ull << 30)) return fail(loc, "EXR too large to read");
+        for (auto it = h.channels().begin(); it != h.channels().end(); ++it) nch += wanted(it.name()) ? 1 : 0;
+        if (static_cast<uint64_t>(w) * hh * nch > options.max_samples) return fail(loc, "EXR too large to read");
 
         FrameImage fb;
         fb.width = static_cast<int>(w);
@@ -169,6 +175,7 @@ Expected<FrameImage> read_exr(const fs::path& path) {
         Imf::FrameBuffer frame;
         fb.channels.reserve(nch);
         for (auto it = h.channels().begin(); it != h.channels().end(); ++it) {
+            if (!wanted(it.name())) continue;
             if (it.channel().xSampling != 1 || it.channel().ySampling != 1)
                 return fail(loc, std::string("subsampled channel '") + it.name() + "' not supported");
             OutputChannel c;

@@ -4,7 +4,10 @@
 // own name as half or float, standard camera attributes plus render:* metadata. Written atomically.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "loaders/base/expected.h"
 #include "renderer/core/frame_image.h"
@@ -25,8 +28,13 @@ struct ExrOptions {
 // render:<key> (string) for every fb.extra entry.
 Expected<void> write_exr(const FrameImage& fb, const std::filesystem::path& path, const ExrOptions& options = {});
 
-// Reads any scanline/tiled single-part EXR: all channels as float (in file order, i.e. sorted by
+struct ExrReadOptions {
+    std::vector<std::string> channels;      // read only these (those the file has); empty = all
+    uint64_t max_samples = uint64_t{1} << 30;  // width * height * channels read, checked from the header
+};
+
+// Reads any scanline/tiled single-part EXR: the channels as float (in file order, i.e. sorted by
 // name), half flag from the file, and the attributes above back into the FrameImage fields.
-Expected<FrameImage> read_exr(const std::filesystem::path& path);
+Expected<FrameImage> read_exr(const std::filesystem::path& path, const ExrReadOptions& options = {});
 
 }  // namespace md3r

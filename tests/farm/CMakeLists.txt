@@ -5,6 +5,7 @@
 #   farm.disk_full   render into a small tmpfs: ENOSPC names the file, exit 75, no temp file; resume completes
 #   farm.concurrent  two batches write the same frames into one folder at once: never a partial frame
 #   farm.slurm_faults  a task requeued and a task cancelled mid-frame; farm-status lists the missing frames; resubmit
+#   farm.crowd_memory  a 64-character crowd's peak RSS against the bound docs/limits.md states
 #   farm.soak        a 200-frame batch killed 20 times (seeded SIGKILL/SIGTERM) and resumed (scripts/soak.sh: 200 frames)
 # All exit 77 (skipped) when what they need is missing (the render command, idiff, Slurm, root).
 if(TARGET md3render)
@@ -33,6 +34,11 @@ if(TARGET md3render)
                    ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm_faults)
   set_tests_properties(farm.slurm_faults PROPERTIES ENVIRONMENT "${_cmp}" SKIP_RETURN_CODE 77 TIMEOUT 400
                        LABELS "farm;slurm" RUN_SERIAL TRUE)
+  add_test(NAME farm.crowd_memory
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/crowd_memory_test.sh $<TARGET_FILE:md3render>
+                   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/crowd)
+  set_tests_properties(farm.crowd_memory PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS farm
+                       ENVIRONMENT "$<$<BOOL:${MD3R_SANITIZE}>:MD3R_SANITIZED=1>")
   add_test(NAME farm.soak
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/soak_test.sh $<TARGET_FILE:md3render>
                    ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/soak 200 20 17)

@@ -175,5 +175,28 @@ TEST(OutputExr, ReadingGarbageOrMissingIsAnError) {
     EXPECT_FALSE(read_exr(dir / "junk.exr").ok());
 }
 
+TEST(OutputExr, ReadingOnlySomeChannelsBudgetsOnlyThose) {
+    // 4 beauty channels + 60 AOV-like ones: reading the beauty for a thumbnail budgets 4 channels.
+    FrameImage fb = make_frame(32, 16);
+    for (int i = 0; i < 60; ++i) fb.channels.push_back({"aov" + std::to_string(100 + i), false, std::vector<float>(32 * 16, 1.0f)});
+    const auto dir = test::scratch_dir("output_exr_some");
+    ASSERT_TRUE(write_exr(fb, dir / "many.exr").ok());
+    ExrReadOptions beauty;
+    beauty.channels = {"R", "G", "B", "A", "not-there"};
+    beauty.max_samples = 4 * 32 * 16;
+    auto some = read_exr(dir / "many.exr", beauty);
+    ASSERT_TRUE(some.ok()) << some.error().str();
+    ASSERT_EQ(some->channels.size(), 4u);
+    auto full = read_exr(dir / "many.exr");
+    ASSERT_TRUE(full.ok());
+    EXPECT_EQ(some->find("R")->data, full->find("R")->data);
+    EXPECT_EQ(some->find("aov100"), nullptr);
+    ExrReadOptions all;
+    all.max_samples = 4 * 32 * 16;  // the same budget for every channel: refused from the header
+    auto everything = read_exr(dir / "many.exr", all);
+    ASSERT_FALSE(everything.ok());
+    EXPECT_NE(everything.error().str().find("EXR too large to read"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace md3r
