@@ -27,7 +27,8 @@ TEST(CliShadowCatcher, ExrIsAPremultipliedLayerAndThePngShowsItOverTheBackdrop) 
     MD3R_REQUIRE_BASEOA();
     const auto dir = test::scratch_dir("cli_catcher");
     const auto r = test::run_command(std::string(MD3R_EXE) + " render " + MD3R_SOURCE_DIR +
-                                     "/scenes/turntable.toml --frames 1 --res 64x48 --spp 4 --set render.max_depth=2 --out " +
+                                     "/scenes/turntable.toml --frames 1 --res 64x48 --spp 4 --set render.max_depth=2 "
+                                     "--set output.view=standard --set render.exposure=0 --out " +
                                      (dir / "c.####.exr").string());
     ASSERT_EQ(r.status, 0) << r.err << r.out;
     auto exr = read_exr(dir / "c.0001.exr");
