@@ -27,6 +27,9 @@ const std::vector<KeySpec>& scene_key_specs() {
         {"render.transparent_film", "bool", "false", "background alpha 0 instead of the environment"},
         {"render.normal_decode", "string", "\"seed\"", "MD3 normal decoding: seed, engine, 256"},
         {"render.exposure", "float", "0.0", "exposure in stops applied to previews (-20..20)"},
+        {"render.cryptomatte", "bool", "false", "write Cryptomatte object, material and asset mattes (docs/aovs.md)"},
+        {"render.cryptomatte_levels", "int", "6", "Cryptomatte ids kept per pixel and layer (1..16)"},
+        {"render.light_groups", "[string]", "-", "light group names in AOV order; when given, every group must be one of them"},
         {"output.path", "string", "\"out/frame.####.exr\"", "EXR path pattern, #### or %04d = frame number"},
         {"output.preview", "bool", "true", "also write a PNG preview per frame"},
         {"output.preview_path", "string", "output.path with .png", "PNG preview path pattern"},
@@ -94,6 +97,7 @@ const std::vector<KeySpec>& scene_key_specs() {
         {"light.shadow", "bool", "true", "its light is shadowed by occluders (false: shines through them)"},
         {"light.diffuse", "bool", "true", "reflected by diffuse surfaces"},
         {"light.specular", "bool", "true", "reflected by the specular (GGX) lobes"},
+        {"light.group", "string", "\"default\"", "light group: its light goes to the AOV lightgroup_<group> (docs/aovs.md)"},
         {"prop.file", "string", "required", "glTF (.gltf/.glb) file"},
         {"prop.position", "[float, float, float]", "[0, 0, 0]", "translation in metres"},
         {"prop.rotation", "[float, float, float]", "[0, 0, 0]", "degrees, matrix Ry * Rx * Rz"},
@@ -108,6 +112,7 @@ const std::vector<KeySpec>& scene_key_specs() {
         {"material.roughness", "float", "-", "roughness override (0..1)"},
         {"material.specular", "float", "-", "specular override (0..1)"},
         {"material.emission", "[float, float, float]", "-", "emitted radiance (>= 0)"},
+        {"material.group", "string", "\"default\"", "light group of the light the surfaces emit (docs/aovs.md)"},
     };
     return specs;
 }

@@ -118,8 +118,10 @@ void parse_material(TableReader& r, const SceneDesc& scene, SceneMaterial& out) 
     if (r.get_float("specular", v, between(0, 1))) out.specular = v;
     vec3 e{0.0f};
     if (r.get_vec3("emission", e, between(0, 1e6))) out.emission = e;
-    if (!r.has("roughness") && !r.has("specular") && !r.has("emission"))
-        ctx.error(out.loc, "[[material]] overrides nothing (give roughness, specular or emission)");
+    std::string group;
+    if (r.get_string("group", group)) out.group = SceneName{group, ctx.loc(*r.table().get("group"))};
+    if (!r.has("roughness") && !r.has("specular") && !r.has("emission") && !r.has("group"))
+        ctx.error(out.loc, "[[material]] overrides nothing (give roughness, specular, emission or group)");
     r.finish();
 }
 

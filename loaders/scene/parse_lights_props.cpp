@@ -98,6 +98,8 @@ void parse_light(TableReader& r, SceneLight& out) {
     r.get_bool("shadow", out.shadow);
     r.get_bool("diffuse", out.diffuse);
     r.get_bool("specular", out.specular);
+    std::string group;
+    if (r.get_string("group", group)) out.group = SceneName{group, ctx.loc(*r.table().get("group"))};
     r.finish(why);
 }
 

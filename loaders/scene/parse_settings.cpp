@@ -89,6 +89,11 @@ void parse_render(TableReader& r, SceneRender& out) {
     r.get_enum("normal_decode", out.normal_decode,
                {{"seed", SceneNormalDecode::Seed}, {"engine", SceneNormalDecode::Engine}, {"256", SceneNormalDecode::Div256}});
     r.get_float("exposure", out.exposure, between(-20, 20));
+    r.get_bool("cryptomatte", out.cryptomatte);
+    r.get_int("cryptomatte_levels", out.cryptomatte_levels, between(1, 16));
+    if (const toml::node* n = r.take("light_groups"))
+        if (auto list = node_string_list(*n, "render.light_groups", ctx))
+            for (auto& [name, loc] : *list) out.light_groups.push_back({name, loc});
     r.finish();
 }
 

@@ -47,6 +47,11 @@ struct SceneRender {
     int min_spp = 0;               // 0 = automatic
     SceneNormalDecode normal_decode = SceneNormalDecode::Seed;
     float exposure = 0.0f;  // stops, previews only
+    bool cryptomatte = false;     // CryptoObject/CryptoMaterial/CryptoAsset channels (docs/aovs.md)
+    int cryptomatte_levels = 6;   // ranks per Cryptomatte layer (1..16)
+    // Declared light group names in AOV order; empty = the groups light.group / material.group
+    // name, in file order (docs/aovs.md, "Light groups").
+    std::vector<SceneName> light_groups;
 };
 
 enum class SceneAov { Albedo, Normal, Depth, Id, Motion };
@@ -184,6 +189,7 @@ struct SceneLight {
     // Ray visibility (every light type): seen by camera rays, its light shadowed by occluders,
     // reflected by the diffuse and by the specular lobes.
     bool camera = true, shadow = true, diffuse = true, specular = true;
+    std::optional<SceneName> group;  // light group; none = "default"
 };
 
 struct SceneProp {
@@ -210,6 +216,7 @@ struct SceneMaterial {
     std::optional<float> roughness;
     std::optional<float> specular;
     std::optional<vec3> emission;
+    std::optional<SceneName> group;  // light group of the surfaces' emitted light; none = "default"
 };
 
 struct SceneDesc {
@@ -230,5 +237,13 @@ struct SceneDesc {
     SceneGround ground;
     std::vector<SceneMaterial> materials;
 };
+
+// The most light groups a scene may name besides "default".
+inline constexpr size_t kMaxSceneLightGroups = 7;
+
+// The light group names of a scene in AOV order: "default" (everything not grouped) first, then
+// render.light_groups or, when that is not given, the groups light.group / material.group name in
+// file order (lights first). Empty when no light or material names a group.
+std::vector<std::string> scene_light_groups(const SceneDesc& scene);
 
 }  // namespace md3r

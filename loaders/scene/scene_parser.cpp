@@ -111,6 +111,7 @@ void convert(const toml::table& root, ParseCtx& ctx, SceneDesc& s) {
         parse_material(r, s, m);
         s.materials.push_back(std::move(m));
     }
+    check_light_groups(s, ctx);
     top.finish();
 }
 

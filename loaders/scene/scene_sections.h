@@ -24,6 +24,10 @@ void parse_light(TableReader& r, SceneLight& out);
 void parse_prop(TableReader& r, SceneProp& out);
 void parse_material(TableReader& r, const SceneDesc& scene, SceneMaterial& out);
 
+// Light group names: valid channel names, declared ones unique, references declared (when
+// render.light_groups is given), at most kMaxSceneLightGroups named groups.
+void check_light_groups(const SceneDesc& scene, ParseCtx& ctx);
+
 // "name" / "name:tag" / [x, y, z] with the character name checked against the scene.
 std::optional<SceneTarget> parse_target(const toml::node& n, const std::string& what, const SceneDesc& scene,
                                          ParseCtx& ctx);

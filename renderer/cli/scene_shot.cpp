@@ -1,6 +1,8 @@
 // renderer/cli/scene_shot.cpp — SceneDesc → Shot (assets, timelines, camera, lights) and per-frame rendering.
 #include "renderer/cli/scene_shot.h"
 
+#include "renderer/cli/frame_metadata.h"
+
 #include <algorithm>
 #include <cctype>
 
@@ -139,6 +141,7 @@ void add_props(const SceneDesc& desc, ShotState& state, std::vector<Error>& erro
         state.diagnostics().append(d);  // the prop's warnings (skipped primitives, dropped normals, ...)
         if (!g) { errors.push_back(located(p.loc, g.error().str())); continue; }
         const mat4 m = prop_matrix(p);
+        const std::string object = state.mattes().prop_object(p.file.stem().string());
         const mat3 nm = glm::transpose(glm::inverse(mat3(m)));
         for (const GltfPrimitive& prim : g->primitives) {
             if (prim.indices.empty() || prim.positions.empty()) continue;
@@ -162,6 +165,11 @@ void add_props(const SceneDesc& desc, ShotState& state, std::vector<Error>& erro
             if (mask && mesh->uvs.empty()) { mask = nullptr; mat.kind = Material::Opaque; }
             mesh->alpha = mask;
             mesh->object_id = 2000;
+            const int mi = prim.material;
+            const bool named = mi >= 0 && mi < static_cast<int>(g->materials.size()) && !g->materials[mi].name.empty();
+            state.mattes().assign(*mesh, object,
+                                  named ? g->materials[mi].name : p.file.stem().string() + "/material" + std::to_string(mi),
+                                  p.file.filename().string());
             state.add_static_mesh(std::move(mesh), std::move(mat));
         }
     }
@@ -213,6 +221,13 @@ float aperture_of(const SceneCamera& c, float fstop) {
     return aperture_radius_from_fstop(focal, fstop);
 }
 
+// Index of a light.group / material.group in the scene's group list (0 = "default").
+uint8_t group_index(const std::vector<std::string>& groups, const std::optional<SceneName>& group) {
+    if (!group) return 0;
+    const auto it = std::find(groups.begin(), groups.end(), group->name);
+    return it == groups.end() ? 0 : static_cast<uint8_t>(it - groups.begin());
+}
+
 void add_lights(const SceneDesc& desc, ShotState& state, std::vector<Error>& errors) {
     if (desc.lights.empty()) {
         state.add_default_lights();
@@ -248,6 +263,7 @@ void add_lights(const SceneDesc& desc, ShotState& state, std::vector<Error>& err
         }
         if (!light) continue;
         light->visibility = LightVisibility{l.camera, l.shadow, l.diffuse, l.specular};
+        light->group = group_index(scene.light_groups, l.group);
         scene.lights.push_back(std::move(light));
     }
 }
@@ -302,6 +318,7 @@ std::unique_ptr<Shot> build_shot(const SceneDesc& desc, std::vector<Error>& erro
         (*c)->rig.cubic = sc.interpolation == SceneCharInterp::Cubic;
         build_timeline(sc, **c, errors);
     }
+    st.scene().light_groups = scene_light_groups(desc);
     // Material overrides.
     for (const SceneMaterial& mo : desc.materials) {
         ShotCharacter* c = st.find_character(mo.character);
@@ -314,6 +331,7 @@ std::unique_ptr<Shot> build_shot(const SceneDesc& desc, std::vector<Error>& erro
             if (mo.roughness) m.roughness = *mo.roughness;
             if (mo.specular) m.specular = *mo.specular;
             if (mo.emission) m.emission = *mo.emission;
+            if (mo.group) m.light_group = group_index(st.scene().light_groups, mo.group);
             ++matched;
         }
         if (matched == 0) errors.push_back(located(mo.loc, "character '" + mo.character + "' has no visible surface '" + mo.surface + "'"));
@@ -399,6 +417,7 @@ std::unique_ptr<Shot> build_shot(const SceneDesc& desc, std::vector<Error>& erro
     s.adaptive = desc.render.adaptive;
     s.noise_threshold = desc.render.noise_threshold;
     s.min_spp = desc.render.min_spp;
+    s.cryptomatte_levels = desc.render.cryptomatte ? desc.render.cryptomatte_levels : 0;
     if (!errors.empty()) return shot;
     BvhPolicy policy = desc.render.bvh_update == SceneBvhUpdate::Refit     ? BvhPolicy::Refit
                        : desc.render.bvh_update == SceneBvhUpdate::Rebuild ? BvhPolicy::Rebuild
@@ -425,6 +444,8 @@ Expected<FrameImage> render_shot_frame(Shot& shot, int frame, RenderProgress* pr
     auto img = render_frame(scene, s, progress, stats);
     if (!img) return img;
     img->frames_per_second = shot.desc.frames.fps;
+    if (s.cryptomatte_levels > 0) shot.state->mattes().add_metadata(*img, scene.crypto_layers);
+    add_frame_metadata(shot, mid, scene.camera, *img);
     select_aovs(shot.desc.output, *img);
     return img;
 }

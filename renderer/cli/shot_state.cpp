@@ -8,6 +8,23 @@
 
 namespace md3r::cli {
 
+namespace {
+
+// Cryptomatte material name of a character surface: its shader, else "<model>/<surface>".
+std::string matte_material(const PlayerModel& model, const PlayerPart& part, int surface) {
+    const std::string& shader = part.materials[surface].shader_name;
+    return shader.empty() ? model.name + "/" + part.model.surfaces[surface].name : shader;
+}
+
+// Cryptomatte asset name: the player model's folder, or the weapon's for weapon and barrel.
+std::string matte_asset(const PlayerModel& model, PartId part) {
+    if ((part == PartId::Weapon || part == PartId::Barrel) && !model.weapon_name.empty())
+        return "models/weapons2/" + model.weapon_name;
+    return "models/players/" + model.name;
+}
+
+}  // namespace
+
 ShotState::ShotState(Vfs vfs) : vfs_(std::move(vfs)) {
     shaders_ = load_shader_library(vfs_, shader_diags_);
     default_texture_ = Texture::create(engine_default_image());
@@ -107,9 +124,11 @@ Expected<ShotCharacter*> ShotState::add_character(const std::string& name, const
     c->rig.parts.barrel = model.barrel ? &model.barrel->model : nullptr;
     c->meshes = make_character_meshes(c->rig, time_steps, visible_surfaces(model));
     for (SurfaceBinding& b : c->meshes.surfaces) {
-        const SurfaceMaterial& sm = player_part(model, b.part)->materials[b.surface];
+        const PlayerPart* part = player_part(model, b.part);
+        const SurfaceMaterial& sm = part->materials[b.surface];
         Material mat = make_material(sm);
         b.mesh->object_id = c->object_id;
+        mattes_.assign(*b.mesh, name, matte_material(model, *part, b.surface), matte_asset(model, b.part));
         b.mesh->material = static_cast<uint32_t>(scene_.materials.size());
         if (mat.kind == Material::Cutout) {
             AlphaMask::Func f = AlphaMask::Func::GE128;
@@ -152,6 +171,7 @@ void ShotState::add_ground(const SceneGround& g) {
     }
     mesh->indices = {0, 2, 1, 0, 3, 2};  // counter-clockwise seen from above (+Y)
     mesh->object_id = 1000;
+    mattes_.assign(*mesh, "ground", "ground", "ground");
     Material m;
     m.base_factor = g.color;
     m.roughness = 1.0f;

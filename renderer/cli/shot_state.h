@@ -16,6 +16,7 @@
 #include "loaders/vfs/vfs.h"
 #include "renderer/anim/character_frame.h"
 #include "renderer/integrator/render_scene.h"
+#include "renderer/cli/matte_names.h"
 #include "renderer/cli/player_rig.h"
 
 namespace md3r::cli {
@@ -57,6 +58,8 @@ public:
     Expected<void> update(std::span<const double> sample_times_ms);
 
     RenderScene& scene() { return scene_; }
+    // The Cryptomatte names of every mesh added so far (props name theirs through it).
+    MatteNames& mattes() { return mattes_; }
     const Accel* accel() const { return accel_.get(); }
     // World-space bounds of every character at time step 0 (after update).
     bool character_bounds(vec3& lo, vec3& hi) const;
@@ -91,6 +94,7 @@ private:
     uint64_t texture_budget_ = kMaxShotTexturePixels, texture_pixels_ = 0;
     std::unique_ptr<Accel> accel_;
     RenderScene scene_;
+    MatteNames mattes_;
 };
 
 }  // namespace md3r::cli

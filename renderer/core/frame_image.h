@@ -29,6 +29,10 @@ struct FrameImage {
     int spp = 0;
     double render_seconds = 0.0;
     std::map<std::string, std::string> extra;  // render:<key> string attributes
+    // String attributes written under exactly these names (cryptomatte/<key>/manifest, software, ...).
+    std::map<std::string, std::string> attributes;
+    // Float attributes written as render:<key> (render:camera:fov_deg, ...).
+    std::map<std::string, float> extra_floats;
 
     const OutputChannel* find(const std::string& name) const {
         for (const auto& c : channels)

@@ -44,6 +44,8 @@ struct TriangleMesh {
     const AlphaMask* alpha = nullptr;            // non-null: alpha-tested (filter functions)
     MeshVisibility visibility;                   // back-face culling and shadowing (filter functions)
     uint32_t object_id = 0, part_id = 0, surface_id = 0;  // for id AOVs
+    // Cryptomatte ids (renderer/core/cryptomatte.h) of its object, material and asset names.
+    float crypto[3] = {0.0f, 0.0f, 0.0f};
 
     uint32_t num_triangles() const { return static_cast<uint32_t>(indices.size() / 3); }
     int time_steps() const { return static_cast<int>(positions.size()); }

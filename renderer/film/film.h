@@ -16,6 +16,7 @@
 
 #include "loaders/base/math.h"
 #include "renderer/core/frame_image.h"
+#include "renderer/film/light_group_film.h"
 
 namespace md3r {
 
@@ -28,6 +29,8 @@ struct FilmSample {
     vec3 normal{0.0f};
     float depth = 0.0f;
     float ids[3] = {0.0f, 0.0f, 0.0f};  // already id + 1
+    float crypto[3] = {0.0f, 0.0f, 0.0f};  // Cryptomatte ids of the hit: object, material, asset
+    GroupRadiance groups{};  // radiance per light group (only with light groups; sums to radiance)
     vec2 motion{0.0f};
     // Shadow catcher at the primary hit: direct light with and without occluders (luminance).
     bool catcher = false;

@@ -45,6 +45,28 @@ const Material& material_of(const RenderScene& s, uint32_t index) {
     return index < s.materials.size() ? s.materials[index] : default_material();
 }
 
+// The path so far: radiance, throughput, and what the BSDF sample that produced the current ray
+// leaves for weighting a light that ray reaches. With light groups, `groups` (the camera sample's
+// FilmSample::groups) receives every radiance contribution once more, under its light's group.
+struct PathState {
+    vec3 L{0.0f}, beta{1.0f};
+    float prev_pdf = 0.0f;           // solid-angle pdf of that BSDF sample
+    vec3 prev_p{0.0f};               // its origin (for light pdfs)
+    vec3 prev_n{0.0f, 0.0f, 1.0f};   // its shading normal
+    vec3 prev_diffuse{1.0f};         // diffuse share of its f (only with lobe-limited lights)
+    vec3* groups = nullptr;          // nullptr: the scene has no light groups
+
+    // Adds contribution c (already times beta) of a light of group g.
+    void emit(uint8_t g, const vec3& c) {
+        L += c;
+        if (groups) groups[g] += c;
+    }
+    // Only the group part of a contribution whose total the caller adds to L itself.
+    void emit_group(uint8_t g, const vec3& c) const {
+        if (groups) groups[g] += c;
+    }
+};
+
 struct SurfaceResult {
     bool found = false;
     SurfaceHit sh;
@@ -55,7 +77,7 @@ struct SurfaceResult {
 
 // Closest surface the ray "sees" in (tmin, tmax), skipping surfaces that let it through.
 SurfaceResult find_surface(const TraceContext& ctx, Ray ray, int depth, const PathSampler& rng,
-                           const CameraRay* cr, uint64_t& rays) {
+                           const CameraRay* cr, uint64_t& rays, const PathState& st) {
     SurfaceResult r;
     const Accel& accel = *ctx.scene->accel;
     for (int pass = 0; pass < kMaxPassThrough; ++pass) {
@@ -71,7 +93,9 @@ SurfaceResult find_surface(const TraceContext& ctx, Ray ray, int depth, const Pa
         const vec4 base = mat.base_color(sh.uv, sh.dst_dx, sh.dst_dy);
         bool through = false;
         if (mat.kind == Material::Additive) {
-            r.additive += vec3(base) * base.a * mat.emission_scale;
+            const vec3 glow = vec3(base) * base.a * mat.emission_scale;
+            r.additive += glow;
+            st.emit_group(mat.light_group, st.beta * glow);
             through = true;
         } else if (mat.kind == Material::Translucent) {
             through = rng.uniform(dim_pass(depth, pass)) >= base.a;
@@ -199,6 +223,7 @@ void record_first_hit(const RenderScene& scene, const SurfaceHit& sh, const vec3
     out.ids[0] = static_cast<float>(m.object_id + 1u);
     out.ids[1] = static_cast<float>(m.part_id + 1u);
     out.ids[2] = static_cast<float>(m.surface_id + 1u);
+    for (int l = 0; l < 3; ++l) out.crypto[l] = m.crypto[l];
     const int K = std::max(m.time_steps(), 1);
     if (K == 1 && scene.camera.is_static()) return;  // nothing moves: the motion is exactly 0
     const vec3 p0 = mesh_point_at_step(m, sh.prim, sh.b1, sh.b2, 0);
@@ -248,8 +273,11 @@ int light_samples_at(const TraceContext& ctx, int depth) {
 // Next-event estimation at a path vertex (every light when there are few, else one picked), m
 // samples each (one for a delta light sampled on its own); with the BSDF sample they form a
 // multi-sample MIS estimator (power heuristic on m p_light against p_bsdf).
+// The path's throughput times the result is its contribution; each light's share also goes to its
+// group (st.emit_group).
 vec3 estimate_direct(const TraceContext& ctx, const LightSelector& selector, const SurfaceHit& sh, const Frame& frame,
-                     const Bsdf& bsdf, const vec3& wo, int depth, const PathSampler& rng, float time, uint64_t& rays) {
+                     const Bsdf& bsdf, const vec3& wo, int depth, const PathSampler& rng, float time, uint64_t& rays,
+                     const PathState& st) {
     vec3 L(0.0f);
     const Sampling mode = ctx.settings->sampling;
     const int n = nee_count(selector, ctx.scene->lights);
@@ -270,7 +298,9 @@ vec3 estimate_direct(const TraceContext& ctx, const LightSelector& selector, con
             float w = 1.0f;  // an unshadowed light is reached by next-event samples alone
             if (!d.ls.delta && mode == Sampling::Mis && d.light->visibility.shadow)
                 w = power_heuristic(count * pl, bsdf.pdf(wo, wi));
-            L += f * d.ls.radiance * (d.T * w / (count * pl));
+            const vec3 c = f * d.ls.radiance * (d.T * w / (count * pl));
+            L += c;
+            st.emit_group(d.light->group, st.beta * c);
         }
     return L;
 }
@@ -288,16 +318,6 @@ vec3 visible_shading_normal(const vec3& n, const vec3& ng, const vec3& wo) {
 }
 
 namespace {
-
-// The path so far: radiance, throughput, and what the BSDF sample that produced the current ray
-// leaves for weighting a light that ray reaches.
-struct PathState {
-    vec3 L{0.0f}, beta{1.0f};
-    float prev_pdf = 0.0f;           // solid-angle pdf of that BSDF sample
-    vec3 prev_p{0.0f};               // its origin (for light pdfs)
-    vec3 prev_n{0.0f, 0.0f, 1.0f};   // its shading normal
-    vec3 prev_diffuse{1.0f};         // diffuse share of its f (only with lobe-limited lights)
-};
 
 // Weight of light `light` reached along `dir` by the ray of path depth `depth`: 1 for camera rays;
 // else the MIS weight against next-event estimation, times the share of the lobes it reaches.
@@ -326,14 +346,14 @@ void add_escaped(const TraceContext& ctx, const LightSelector& selector, int dep
     const LightList& lights = ctx.scene->lights;
     if (area >= 0) {
         const Light& light = *lights[area];
-        st.L += st.beta * light.radiance(ray.dir) * reached_light_weight(ctx, selector, st, depth, light, ray.dir);
+        st.emit(light.group, st.beta * light.radiance(ray.dir) * reached_light_weight(ctx, selector, st, depth, light, ray.dir));
         if (depth == 0) out.alpha = 1.0f;
         return;
     }
     if (depth == 0 && ctx.transparent_background) return;
     for (const auto& lp : lights)
         if (lp->infinite() && (depth > 0 || lp->visibility.camera))
-            st.L += st.beta * lp->radiance(ray.dir) * reached_light_weight(ctx, selector, st, depth, *lp, ray.dir);
+            st.emit(lp->group, st.beta * lp->radiance(ray.dir) * reached_light_weight(ctx, selector, st, depth, *lp, ray.dir));
 }
 
 // Samples the BSDF for the next segment, updates the throughput (with Russian roulette) and makes
@@ -372,13 +392,14 @@ FilmSample trace_camera_sample(const TraceContext& ctx, const CameraRay& cr, con
     const float time = cr.ray.time;
     FilmSample out;
     PathState st;
+    if (ctx.light_groups) st.groups = out.groups.data();
     Ray ray = cr.ray;
     for (int depth = 0;; ++depth) {
         float t_light = kInf;
         const int area = nearest_area_light(scene.lights, ray, t_light, -1, depth == 0);
         Ray sray = ray;
         sray.tmax = std::min(ray.tmax, t_light);
-        const SurfaceResult sr = find_surface(ctx, sray, depth, rng, depth == 0 ? &cr : nullptr, rays);
+        const SurfaceResult sr = find_surface(ctx, sray, depth, rng, depth == 0 ? &cr : nullptr, rays, st);
         st.L += st.beta * sr.additive;
         if (!sr.found) {
             add_escaped(ctx, selector, depth, ray, area, st, out);
@@ -392,10 +413,10 @@ FilmSample trace_camera_sample(const TraceContext& ctx, const CameraRay& cr, con
         sh.n = visible_shading_normal(sh.n, sh.ng, wo_world);
         if (depth == 0) record_first_hit(scene, sh, base_rgb, time, out);
         if (mat.unlit) {
-            st.L += st.beta * base_rgb;
+            st.emit(mat.light_group, st.beta * base_rgb);
             break;
         }
-        if (mat.emissive()) st.L += st.beta * mat.emission * mat.emission_scale;
+        if (mat.emissive()) st.emit(mat.light_group, st.beta * mat.emission * mat.emission_scale);
         if (depth == 0 && mat.shadow_catcher) {
             shade_catcher(ctx, selector, sh, rng, time, rays, out);
             break;
@@ -405,10 +426,11 @@ FilmSample trace_camera_sample(const TraceContext& ctx, const CameraRay& cr, con
         const Frame frame(sh.n);
         const vec3 wo = frame.to_local(wo_world);
         const Bsdf bsdf(base_rgb, mat.specular, mat.roughness);
-        st.L += st.beta * estimate_direct(ctx, selector, sh, frame, bsdf, wo, depth, rng, time, rays);
+        st.L += st.beta * estimate_direct(ctx, selector, sh, frame, bsdf, wo, depth, rng, time, rays, st);
         if (!continue_path(ctx, sh, frame, bsdf, wo, depth, rng, st, ray)) break;
     }
     out.radiance = out.catcher ? vec3(0.0f) : st.L;
+    if (out.catcher && st.groups) out.groups.fill(vec3(0.0f));  // a catcher pixel's light is in its alpha
     return out;
 }
 

@@ -13,6 +13,7 @@
 
 #include "renderer/core/tiles.h"
 #include "renderer/film/film.h"
+#include "renderer/film/matte_film.h"
 #include "renderer/integrator/path_tracer.h"
 
 namespace md3r {
@@ -65,6 +66,24 @@ bool any_shadow_catcher(const RenderScene& scene) {
     return false;
 }
 
+// Every light's and material's group indexes RenderScene::light_groups (or is 0 without groups).
+bool light_groups_valid(const RenderScene& scene) {
+    const size_t n = std::max<size_t>(scene.light_groups.size(), 1);
+    for (const auto& l : scene.lights)
+        if (l->group >= n) return false;
+    for (const auto& m : scene.materials)
+        if (m.light_group >= n) return false;
+    return true;
+}
+
+// The film's total filter weight of every pixel (what its channels are divided by).
+std::vector<float> pixel_weights(const Film& film) {
+    std::vector<float> w(static_cast<size_t>(film.width()) * film.height());
+    for (int y = 0; y < film.height(); ++y)
+        for (int x = 0; x < film.width(); ++x) w[static_cast<size_t>(y) * film.width() + x] = film.pixel(x, y).weight;
+    return w;
+}
+
 bool any_area_light(const RenderScene& scene) {
     for (const auto& l : scene.lights)
         if (!l->infinite()) return true;
@@ -84,6 +103,11 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
     if (!(settings.filter_radius > 0.0f) || settings.filter_radius > 8.0f)
         return fail(SourceLoc{}, "render_frame: filter_radius must be in (0, 8]");
     if (settings.threads < 0) return fail(SourceLoc{}, "render_frame: threads must be >= 0");
+    if (scene.light_groups.size() > static_cast<size_t>(kMaxLightGroups))
+        return fail(SourceLoc{}, "render_frame: more than " + std::to_string(kMaxLightGroups) + " light groups");
+    if (!light_groups_valid(scene)) return fail(SourceLoc{}, "render_frame: a light or material names a light group past RenderScene::light_groups");
+    if (settings.cryptomatte_levels < 0 || settings.cryptomatte_levels > kMaxCryptoLevels)
+        return fail(SourceLoc{}, "render_frame: cryptomatte_levels must be in 0.." + std::to_string(kMaxCryptoLevels));
 
     const auto t_start = std::chrono::steady_clock::now();
 
@@ -101,10 +125,13 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
     for (const auto& l : local.lights) ctx.lobe_limited_lights |= !l->visibility.diffuse || !l->visibility.specular;
     // A shadow catcher's frame is a premultiplied layer for a plate: the background is empty.
     ctx.transparent_background = settings.transparent_film || any_shadow_catcher(local);
+    ctx.light_groups = !local.light_groups.empty();
     ctx.diff_scale = std::max(0.125f, 1.0f / std::sqrt(static_cast<float>(settings.spp)));
 
     const FilterSampler filter(PixelFilter{settings.filter, settings.filter_radius});  // importance-sampled offsets
     Film film(settings.width, settings.height);
+    MatteFilm mattes(settings.width, settings.height, settings.cryptomatte_levels);
+    LightGroupFilm groups(settings.width, settings.height, static_cast<int>(local.light_groups.size()));
     const std::vector<Tile> tiles = make_tiles(settings.width, settings.height, settings.tile_size);
     struct TileCounts {
         uint64_t rays = 0, rejected = 0, traced = 0;  // queries, NaN/Inf samples, camera samples
@@ -130,6 +157,7 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
                 const float shift = SampleRng(pixel_key).uniform(4);
                 const PixelSeeds seeds(pixel_key);
                 PixelConvergence conv(settings);
+                PixelMattes pixel_mattes;
                 for (int s = 0; s < settings.spp; ++s) {
                     const PathSampler rng(settings.sampler, seeds, settings.seed, settings.frame, x, y, s);
                     const FilterSampler::Offset fo = filter.sample(rng.uniform2(0));
@@ -147,11 +175,15 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
                     if (!std::isfinite(fs.radiance.r + fs.radiance.g + fs.radiance.b)) {
                         ++c.rejected;  // counted and reported (stats, sidecar, log), never silently zeroed
                         fs.radiance = vec3(0.0f);
+                        fs.groups.fill(vec3(0.0f));
                     }
                     film.add(x, y, fs, off, w);
+                    if (groups.enabled() && !fs.catcher) groups.add(x, y, fs.groups, w);
+                    if (mattes.enabled()) pixel_mattes.add(fs.crypto, fs.hit, w);
                     ++c.traced;
                     if (conv.add(s, fs.radiance * w, w)) break;
                 }
+                mattes.store(x, y, pixel_mattes);
             }
         tile_counts[tile.index] = c;
         if (progress) {
@@ -182,6 +214,8 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
 
     FrameImage img = film.resolve(settings.adaptive);
+    mattes.append_channels(img, local.crypto_layers);
+    if (groups.enabled()) groups.append_channels(img, local.light_groups, pixel_weights(film));
     img.world_to_camera = local.camera.world_to_camera(0.5f);
     img.world_to_ndc = local.camera.world_to_ndc(0.5f);
     img.frame = settings.frame;

@@ -3,10 +3,12 @@
 // The integrator reads only these records and the accel; it never sees loaders or animation.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <functional>
 #include <mutex>
+#include <string>
 #include <vector>
 
 #include "renderer/accel/accel.h"
@@ -47,6 +49,8 @@ struct RenderSettings {
     // Next-event samples per light at the first surface a camera ray hits (1..8); deeper vertices
     // take one. Combined with the BSDF sample by the multi-sample power heuristic.
     int light_samples = 4;
+    // Cryptomatte ranks kept per layer (docs/aovs.md); 0 = no Cryptomatte channels.
+    int cryptomatte_levels = 0;
 };
 
 struct RenderScene {
@@ -54,6 +58,11 @@ struct RenderScene {
     std::vector<Material> materials;    // indexed by TriangleMesh::material (out of range: grey diffuse)
     LightList lights;
     Camera camera;
+    // Cryptomatte layer names (channel prefixes) of the object, material and asset ids.
+    std::array<std::string, 3> crypto_layers{"CryptoObject", "CryptoMaterial", "CryptoAsset"};
+    // Light group names, indexed by Light::group / Material::light_group (index 0 is the group of
+    // everything not grouped); empty = no light group AOVs (docs/aovs.md, "Light groups").
+    std::vector<std::string> light_groups;
 };
 
 // Progress: `callback(done, total)` counts camera samples and is called after each finished tile

@@ -6,6 +6,7 @@
 // camera, BSDF and shadow rays alike, except the shadow ray aimed at it.
 #pragma once
 
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -35,6 +36,7 @@ class Light {
 public:
     virtual ~Light() = default;
     LightVisibility visibility;
+    uint8_t group = 0;  // light group AOV it adds to (RenderScene::light_groups; 0 = "default")
     virtual LightSample sample(const vec3& p, vec2 u) const = 0;
     // Solid-angle density with which sample() would produce wi from p (0 for delta lights).
     virtual float pdf(const vec3& p, const vec3& wi) const = 0;

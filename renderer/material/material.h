@@ -32,6 +32,8 @@ struct Material {
     // Shadow catcher (turntable ground): in the beauty the surface itself is transparent and its
     // alpha carries the shadow amount: alpha = 1 - E_occluded / E_unoccluded of the direct light.
     bool shadow_catcher = false;
+    // Light group of the light the surface emits (emission, Additive glow, unlit base colour).
+    uint8_t light_group = 0;
 
     // Base colour (straight) at st and the alpha this kind gives meaning to: Translucent's blend
     // alpha, Additive's alpha when emission_uses_alpha, else 1 (derivatives for filtering; zero =

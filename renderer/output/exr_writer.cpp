@@ -6,6 +6,7 @@
 #include <Imath/ImathMatrix.h>
 #include <Imath/half.h>
 #include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfChromaticities.h>
 #include <OpenEXR/ImfDoubleAttribute.h>
 #include <OpenEXR/ImfFloatAttribute.h>
 #include <OpenEXR/ImfFrameBuffer.h>
@@ -117,6 +118,12 @@ Expected<void> write_exr(const FrameImage& fb, const fs::path& path, const ExrOp
                 if (key.empty()) continue;
                 header.insert(std::string(kPrefix) + key, Imf::StringAttribute(value));
             }
+            for (const auto& [key, value] : fb.extra_floats)
+                if (!key.empty()) header.insert(std::string(kPrefix) + key, Imf::FloatAttribute(value));
+            // Linear Rec.709 / sRGB primaries with a D65 white point (OpenEXR's default values).
+            Imf::addChromaticities(header, Imf::Chromaticities());
+            for (const auto& [name, value] : fb.attributes)
+                if (!name.empty() && header.find(name) == header.end()) header.insert(name, Imf::StringAttribute(value));
 
             Imf::FrameBuffer frame;
             std::vector<std::vector<half>> halves;
@@ -191,7 +198,10 @@ Expected<FrameImage> read_exr(const fs::path& path) {
         }
         for (auto it = h.begin(); it != h.end(); ++it) {
             const std::string name = it.name();
-            if (name.rfind(kPrefix, 0) != 0) continue;
+            if (name.rfind(kPrefix, 0) != 0) {
+                if (const auto* s = dynamic_cast<const Imf::StringAttribute*>(&it.attribute())) fb.attributes[name] = s->value();
+                continue;
+            }
             const std::string key = name.substr(sizeof(kPrefix) - 1);
             const Imf::Attribute& a = it.attribute();
             if (const auto* i = dynamic_cast<const Imf::IntAttribute*>(&a)) {
@@ -200,7 +210,7 @@ Expected<FrameImage> read_exr(const fs::path& path) {
                 else fb.extra[key] = std::to_string(i->value());
             } else if (const auto* f = dynamic_cast<const Imf::FloatAttribute*>(&a)) {
                 if (key == "seconds") fb.render_seconds = f->value();
-                else fb.extra[key] = std::to_string(f->value());
+                else fb.extra_floats[key] = f->value();
             } else if (const auto* d = dynamic_cast<const Imf::DoubleAttribute*>(&a)) {
                 if (key == "seconds") fb.render_seconds = d->value();
                 else fb.extra[key] = std::to_string(d->value());

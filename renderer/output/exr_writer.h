@@ -22,11 +22,15 @@ struct ExrOptions {
 // finite values are clamped to +-65504, NaN is written as 0.
 // Attributes: worldToCamera, worldToNDC (m44f, Imath row-vector layout of the glm matrices),
 // framesPerSecond (rational), render:frame (int), render:spp (int), render:seconds (float),
-// render:<key> (string) for every fb.extra entry.
+// render:<key> (string) for every fb.extra entry, render:<key> (float) for every fb.extra_floats
+// entry, chromaticities (Rec.709 primaries, D65 white) and every fb.attributes entry as a string
+// attribute under its own name (cryptomatte/<key>/manifest, software, ...; a name the header
+// already has is skipped).
 Expected<void> write_exr(const FrameImage& fb, const std::filesystem::path& path, const ExrOptions& options = {});
 
 // Reads any scanline/tiled single-part EXR: all channels as float (in file order, i.e. sorted by
-// name), half flag from the file, and the attributes above back into the FrameImage fields.
+// name), half flag from the file, and the attributes above back into the FrameImage fields (other
+// string attributes into fb.attributes, render:<key> floats into fb.extra_floats).
 Expected<FrameImage> read_exr(const std::filesystem::path& path);
 
 }  // namespace md3r

@@ -45,6 +45,8 @@ std::vector<BrokenCase> broken_cases() {
          "shot.toml:2:7: render.spp: expected an integer, got a floating-point number"},
         {"section of wrong type", "render = 5\n" + kCam, "shot.toml:1:10: render: expected a table ([render]), got an integer"},
         {"range error", "[render]\nspp = 0\n" + kCam, "shot.toml:2:7: render.spp must be >= 1 (got 0)"},
+        {"too many cryptomatte levels", "[render]\ncryptomatte = true\ncryptomatte_levels = 17\n" + kCam,
+         "shot.toml:3:22: render.cryptomatte_levels must be <= 16 (got 17)"},
         {"open range error", "[render]\nfilter_radius = 0\n" + kCam, "shot.toml:2:17: render.filter_radius must be > 0 (got 0)"},
         {"unknown filter", "[render]\nfilter = \"gaus\"\n" + kCam,
          "shot.toml:2:10: unknown filter 'gaus' (expected box, gaussian, blackman-harris)"},
