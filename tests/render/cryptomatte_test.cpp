@@ -1,9 +1,10 @@
 // tests/render/cryptomatte_test.cpp — Cryptomatte from a real render: per pixel the coverages of a
 // layer sum to the pixel's alpha and are sorted; per object the summed coverage over the image is
-// the object's pixel count from the id AOV (nearest sample) within the edge noise; two objects
+// its coverage from the id AOV (alpha summed over the pixels of its id) within the edge noise; two objects
 // sharing a material name share one material id; mattes are deterministic and off by default.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <map>
 
 #include "renderer/core/cryptomatte.h"
@@ -21,7 +22,9 @@ struct MatteScene {
     float shiny = crypto_id("shiny"), matte = crypto_id("matte");
 
     MatteScene() {
-        auto named = [](TriangleMesh m, float object, float material, float asset) {
+        uint32_t next_object = 0;
+        auto named = [&](TriangleMesh m, float object, float material, float asset) {
+            m.object_id = next_object++;  // the id AOV's object index, in the order added
             m.crypto[0] = object;
             m.crypto[1] = material;
             m.crypto[2] = asset;
@@ -110,16 +113,22 @@ TEST(Cryptomatte, ObjectCoverageMatchesTheIdAov) {
     MatteScene m;
     const FrameImage img = m.ts.render(m.settings());
     const auto cov = coverage_by_id(img, "CryptoObject");
-    // id.object is the nearest sample's object id + 1, in the order the meshes were added.
+    // id.object is the object id + 1 of the pixel's hit sample nearest its centre (background
+    // samples never win, so a silhouette pixel takes the object's id whatever its coverage): the
+    // object's coverage from the id AOV is the alpha summed over the pixels of its id.
     std::map<float, double> count;
     const float ids[3] = {m.ground, m.left, m.right};
-    for (float id : channel(img, "id.object"))
-        if (id > 0.0f) count[ids[static_cast<int>(id) - 1]] += 1.0;
+    const auto& id_object = channel(img, "id.object");
+    const auto& alpha = channel(img, "A");
+    for (size_t i = 0; i < id_object.size(); ++i)
+        if (id_object[i] > 0.0f) count[ids[static_cast<int>(id_object[i]) - 1]] += alpha[i];
     ASSERT_EQ(cov.size(), 3u);
     for (float id : ids) {
         ASSERT_GT(count[id], 100.0);
         // Edge pixels differ (a filtered fraction against one sample), on average by nothing.
-        EXPECT_NEAR(cov.at(id), count[id], 0.03 * count[id]) << crypto_id_hex(id);
+        std::printf("object %s: Cryptomatte coverage %.2f, id AOV x alpha %.2f pixels\n", crypto_id_hex(id).c_str(),
+                    cov.at(id), count[id]);
+        EXPECT_NEAR(cov.at(id), count[id], 0.015 * count[id]) << crypto_id_hex(id);
     }
     // The two spheres share the material "shiny" and the asset "spheres".
     const auto mat = coverage_by_id(img, "CryptoMaterial");
@@ -136,8 +145,11 @@ TEST(Cryptomatte, DeterministicForAnyThreadCountAndOffByDefault) {
     s.threads = 2;
     s.tile_size = 7;
     const FrameImage b = m.ts.render(s);
-    for (const auto& c : a.channels)
-        if (c.name.rfind("Crypto", 0) == 0) EXPECT_EQ(c.data, channel(b, c.name.c_str())) << c.name;
+    for (const auto& c : a.channels) {
+        if (c.name.rfind("Crypto", 0) == 0) {
+            EXPECT_EQ(c.data, channel(b, c.name.c_str())) << c.name;
+        }
+    }
     s.cryptomatte_levels = 0;
     for (const auto& c : m.ts.render(s).channels) EXPECT_NE(c.name.rfind("Crypto", 0), 0u) << c.name;
     EXPECT_EQ(RenderSettings{}.cryptomatte_levels, 0);
