@@ -1,6 +1,8 @@
 // renderer/cli/shot_state.cpp — building and updating the render-ready scene of a job.
 #include "renderer/cli/shot_state.h"
 
+#include <algorithm>
+
 #include "loaders/image/image_reader.h"
 #include "renderer/light/environment.h"
 #include "renderer/light/sun.h"
@@ -10,9 +12,11 @@ namespace md3r::cli {
 
 namespace {
 
-// Cryptomatte material name of a character surface: its shader, else "<model>/<surface>".
+// Cryptomatte material name of a character surface: its shader (backslashes, which some weapon
+// MD3s use, as '/'), else "<model>/<surface>".
 std::string matte_material(const PlayerModel& model, const PlayerPart& part, int surface) {
-    const std::string& shader = part.materials[surface].shader_name;
+    std::string shader = part.materials[surface].shader_name;
+    std::replace(shader.begin(), shader.end(), '\\', '/');
     return shader.empty() ? model.name + "/" + part.model.surfaces[surface].name : shader;
 }
 

@@ -118,6 +118,7 @@ TEST(CliCryptomatte, DuelFrameHasSpecMetadataAndEveryIdIsInTheManifest) {
         std::set<std::string> hexes;
         for (const auto& [name, hex] : *manifest) {
             EXPECT_EQ(hex, crypto_id_hex(crypto_id(name))) << name;
+            EXPECT_EQ(name.find('\\'), std::string::npos) << "backslashes are written as '/': " << name;
             hexes.insert(hex);
         }
         for (const auto& name : must_have) EXPECT_EQ(manifest->count(name), 1u) << layer << ": " << name;
