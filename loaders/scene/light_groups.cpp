@@ -90,5 +90,19 @@ void check_light_groups(const SceneDesc& scene, ParseCtx& ctx) {
     }
 }
 
+void check_aov_memory(const SceneDesc& scene, ParseCtx& ctx) {
+    const SceneRender& r = scene.render;
+    const uint64_t crypto = r.cryptomatte ? static_cast<uint64_t>(r.cryptomatte_levels) * kCryptoBytesPerLevel : 0;
+    const uint64_t groups = scene_light_groups(scene).size() * kLightGroupBytes;
+    const uint64_t pixels = static_cast<uint64_t>(r.width) * static_cast<uint64_t>(r.height);
+    const uint64_t mib = pixels * (crypto + groups) >> 20;
+    if (mib <= kMaxAovMiB) return;
+    ctx.error(r.loc, "render.resolution " + std::to_string(r.width) + "x" + std::to_string(r.height) + " with " +
+                         (crypto ? std::to_string(r.cryptomatte_levels) + " Cryptomatte levels" : std::string("no Cryptomatte")) +
+                         " and " + std::to_string(scene_light_groups(scene).size()) + " light groups needs " +
+                         std::to_string(mib) + " MiB of AOV memory, more than the limit of " + std::to_string(kMaxAovMiB) +
+                         " MiB; lower render.cryptomatte_levels, the groups or the resolution");
+}
+
 }  // namespace scene_detail
 }  // namespace md3r

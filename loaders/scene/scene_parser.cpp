@@ -112,6 +112,7 @@ void convert(const toml::table& root, ParseCtx& ctx, SceneDesc& s) {
         s.materials.push_back(std::move(m));
     }
     check_light_groups(s, ctx);
+    check_aov_memory(s, ctx);
     top.finish();
 }
 

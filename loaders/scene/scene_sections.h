@@ -28,6 +28,14 @@ void parse_material(TableReader& r, const SceneDesc& scene, SceneMaterial& out);
 // render.light_groups is given), at most kMaxSceneLightGroups named groups.
 void check_light_groups(const SceneDesc& scene, ParseCtx& ctx);
 
+// Cryptomatte and light group AOVs of one frame stay under kMaxAovMiB: per pixel a Cryptomatte
+// level takes 3 layers x (id, coverage) floats in the film and again in the frame image, a light
+// group 3 floats in each.
+inline constexpr uint64_t kCryptoBytesPerLevel = 3 * 2 * 4 * 2;
+inline constexpr uint64_t kLightGroupBytes = 3 * 4 * 2;
+inline constexpr uint64_t kMaxAovMiB = 4096;
+void check_aov_memory(const SceneDesc& scene, ParseCtx& ctx);
+
 // "name" / "name:tag" / [x, y, z] with the character name checked against the scene.
 std::optional<SceneTarget> parse_target(const toml::node& n, const std::string& what, const SceneDesc& scene,
                                          ParseCtx& ctx);

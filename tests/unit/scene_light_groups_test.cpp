@@ -77,10 +77,23 @@ TEST(SceneLightGroups, BadNamesAndDuplicatesAreRefused) {
 
 TEST(SceneLightGroups, MoreThanSevenNamedGroupsIsAnErrorAtTheEighth) {
     std::string text = kCam;
-    for (int i = 1; i <= 8; ++i) text += light("g" + std::to_string(i));
+    for (int i = 1; i <= 8; ++i) {
+        std::string name = "g";  // appended piece by piece: GCC 12 warns (-Wrestrict, falsely) on "g" + s
+        name += std::to_string(i);
+        text += light(name);
+    }
     text += light("default");  // "default" is never counted
     const auto e = errors_of(text);
     ASSERT_EQ(e.size(), 1u);
     // Light i (from 1) has its group on line 7 + 4 (i - 1).
     EXPECT_EQ(e[0], "shot.toml:35:9: light.group 'g8': more than 7 light groups besides 'default'");
+}
+
+TEST(SceneLightGroups, AovMemoryIsBounded) {
+    // 7680x4320 with 16 Cryptomatte levels: 33 Mpixels x 768 bytes.
+    const auto e = errors_of("[render]\nresolution = [7680, 4320]\ncryptomatte = true\ncryptomatte_levels = 16\n" + kCam);
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_EQ(e[0].rfind("shot.toml:1:1: render.resolution 7680x4320 with 16 Cryptomatte levels and 0 light groups needs", 0), 0u)
+        << e[0];
+    EXPECT_TRUE(errors_of("[render]\nresolution = [1920, 1080]\ncryptomatte = true\ncryptomatte_levels = 16\n" + kCam).empty());
 }
