@@ -31,8 +31,8 @@ inline constexpr int kMatteCapacity = 32;     // distinct ids per pixel and laye
 class PixelMattes {
 public:
     struct Entry {
-        float id = 0.0f;
-        float weight = 0.0f;
+        float id;
+        float weight;
     };
     // One camera sample: its filter weight and, when it hit a surface, the hit's id per layer.
     void add(const float* ids, bool hit, float weight);
@@ -41,7 +41,9 @@ public:
     const Entry& entry(int layer, int i) const { return entries_[layer][i]; }
 
 private:
-    std::array<std::array<Entry, kMatteCapacity>, kCryptoLayers> entries_{};
+    // Only the first count_[l] entries of a layer are ever read: left uninitialised, so a pixel
+    // without Cryptomatte costs nothing.
+    std::array<std::array<Entry, kMatteCapacity>, kCryptoLayers> entries_;
     std::array<int, kCryptoLayers> count_{};
     float total_ = 0.0f;
 };

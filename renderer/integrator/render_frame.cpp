@@ -76,6 +76,17 @@ bool light_groups_valid(const RenderScene& scene) {
     return true;
 }
 
+// Cryptomatte levels and light groups within what the film keeps.
+Expected<void> check_aov_settings(const RenderScene& scene, const RenderSettings& settings) {
+    if (scene.light_groups.size() > static_cast<size_t>(kMaxLightGroups))
+        return fail(SourceLoc{}, "render_frame: more than " + std::to_string(kMaxLightGroups) + " light groups");
+    if (!light_groups_valid(scene))
+        return fail(SourceLoc{}, "render_frame: a light or material names a light group past RenderScene::light_groups");
+    if (settings.cryptomatte_levels < 0 || settings.cryptomatte_levels > kMaxCryptoLevels)
+        return fail(SourceLoc{}, "render_frame: cryptomatte_levels must be in 0.." + std::to_string(kMaxCryptoLevels));
+    return {};
+}
+
 // The film's total filter weight of every pixel (what its channels are divided by).
 std::vector<float> pixel_weights(const Film& film) {
     std::vector<float> w(static_cast<size_t>(film.width()) * film.height());
@@ -103,11 +114,7 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
     if (!(settings.filter_radius > 0.0f) || settings.filter_radius > 8.0f)
         return fail(SourceLoc{}, "render_frame: filter_radius must be in (0, 8]");
     if (settings.threads < 0) return fail(SourceLoc{}, "render_frame: threads must be >= 0");
-    if (scene.light_groups.size() > static_cast<size_t>(kMaxLightGroups))
-        return fail(SourceLoc{}, "render_frame: more than " + std::to_string(kMaxLightGroups) + " light groups");
-    if (!light_groups_valid(scene)) return fail(SourceLoc{}, "render_frame: a light or material names a light group past RenderScene::light_groups");
-    if (settings.cryptomatte_levels < 0 || settings.cryptomatte_levels > kMaxCryptoLevels)
-        return fail(SourceLoc{}, "render_frame: cryptomatte_levels must be in 0.." + std::to_string(kMaxCryptoLevels));
+    if (auto aov = check_aov_settings(scene, settings); !aov) return fail(aov.error());
 
     const auto t_start = std::chrono::steady_clock::now();
 
