@@ -23,6 +23,7 @@ const std::vector<KeySpec>& scene_key_specs() {
         {"render.adaptive", "bool", "false", "adaptive sampling: pixels stop when converged (spp is the cap)"},
         {"render.noise_threshold", "float", "0.01", "adaptive: relative noise at which a pixel stops (> 0, <= 1)"},
         {"render.min_spp", "int", "0", "adaptive: samples before the first test, 0 = max(16, spp / 16)"},
+        {"render.denoise", "bool", "false", "denoise the beauty (R,G,B; the noisy one is kept as noisy.R/G/B, docs/denoiser.md)"},
         {"render.bvh_update", "string", "\"auto\"", "per-frame BVH policy: auto, refit, rebuild"},
         {"render.transparent_film", "bool", "false", "background alpha 0 instead of the environment"},
         {"render.normal_decode", "string", "\"seed\"", "MD3 normal decoding: seed, engine, 256"},

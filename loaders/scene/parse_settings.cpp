@@ -84,6 +84,7 @@ void parse_render(TableReader& r, SceneRender& out) {
                {{"auto", SceneBvhUpdate::Auto}, {"refit", SceneBvhUpdate::Refit}, {"rebuild", SceneBvhUpdate::Rebuild}});
     r.get_bool("transparent_film", out.transparent_film);
     r.get_bool("adaptive", out.adaptive);
+    r.get_bool("denoise", out.denoise);
     r.get_float("noise_threshold", out.noise_threshold, {0.0, 1.0, false, true});
     r.get_int("min_spp", out.min_spp, between(0, 1 << 20));
     r.get_enum("normal_decode", out.normal_decode,

@@ -45,6 +45,7 @@ struct SceneRender {
     bool adaptive = false;         // adaptive sampling (docs/sampling.md); spp is the cap
     float noise_threshold = 0.01f;
     int min_spp = 0;               // 0 = automatic
+    bool denoise = false;          // feature-guided denoiser (docs/denoiser.md): R,G,B denoised, noisy.R/G/B kept
     SceneNormalDecode normal_decode = SceneNormalDecode::Seed;
     float exposure = 0.0f;  // stops, previews only
 };

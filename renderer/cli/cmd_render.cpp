@@ -38,6 +38,7 @@ struct RenderArgs {
     bool no_preview = false;
     bool no_report = false;
     bool check = false;
+    bool denoise = false;
     int lod = -1;  // -1: each character's own character.lod
     bool verbose = false;
     AssetOptions assets;
@@ -65,6 +66,7 @@ bool load_scene(const RenderArgs& a, SceneDesc& out) {
     for (const auto& s : a.sets)
         if (!check(apply_override(*scene, s))) return false;
     if (a.spp > 0 && !check(set_spp(*scene, a.spp))) return false;
+    if (a.denoise) scene->render.denoise = true;
     if (!a.res.empty()) {
         int w = 0, h = 0;
         if (!check(parse_resolution(a.res, w, h)) || !check(set_resolution(*scene, w, h))) return false;
@@ -85,6 +87,7 @@ std::string job_members(const RenderArgs& a, const SceneDesc& d, const FramePlan
     j += job_json_member("height", static_cast<double>(d.render.height));
     j += job_json_member("spp_setting", static_cast<double>(d.render.spp));
     j += job_json_member("adaptive", d.render.adaptive);
+    j += job_json_member("denoise", d.render.denoise);
     j += job_json_member("time_samples", static_cast<double>(time_samples));
     j += job_json_member("max_depth", static_cast<double>(d.render.max_depth));
     j += job_json_member("frames", format_frame_spec(plan.frames));
@@ -217,6 +220,7 @@ void add_render_command(CLI::App& root, std::vector<Command>& out) {
     sub->add_option("--set", args->sets, "override any scene key: --set render.spp=16 (repeatable)")->allow_extra_args(false);
     sub->add_flag("--no-preview", args->no_preview, "do not write PNG previews");
     sub->add_flag("--no-report", args->no_report, "do not write <output folder>/report.html at the end");
+    sub->add_flag("--denoise", args->denoise, "denoise each frame (render.denoise = true; docs/denoiser.md)");
     sub->add_flag("--check", args->check, "load and validate the scene and its assets, render nothing");
     sub->add_option("--lod", args->lod, "level of detail of every character: 0 full, 1, 2 (overrides character.lod)")
         ->check(CLI::Range(0, 2));

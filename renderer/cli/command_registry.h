@@ -36,5 +36,6 @@ void add_submit_command(CLI::App& root, std::vector<Command>& out);
 void add_farm_status_command(CLI::App& root, std::vector<Command>& out);
 void add_contact_sheet_command(CLI::App& root, std::vector<Command>& out);
 void add_report_command(CLI::App& root, std::vector<Command>& out);
+void add_denoise_command(CLI::App& root, std::vector<Command>& out);
 
 }  // namespace md3r::cli

@@ -38,6 +38,7 @@ int run(int argc, char** argv) {
     add_farm_status_command(app, commands);
     add_contact_sheet_command(app, commands);
     add_report_command(app, commands);
+    add_denoise_command(app, commands);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

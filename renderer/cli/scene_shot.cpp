@@ -9,6 +9,7 @@
 #include "loaders/q3/player_files.h"
 #include "loaders/q3/player_model.h"
 #include "loaders/scene/suggest.h"
+#include "renderer/denoise/frame_denoise.h"
 #include "renderer/light/area_lights.h"
 #include "renderer/light/environment.h"
 #include "renderer/light/sun.h"
@@ -399,6 +400,7 @@ std::unique_ptr<Shot> build_shot(const SceneDesc& desc, std::vector<Error>& erro
     s.adaptive = desc.render.adaptive;
     s.noise_threshold = desc.render.noise_threshold;
     s.min_spp = desc.render.min_spp;
+    s.half_buffers = desc.render.denoise;
     if (!errors.empty()) return shot;
     BvhPolicy policy = desc.render.bvh_update == SceneBvhUpdate::Refit     ? BvhPolicy::Refit
                        : desc.render.bvh_update == SceneBvhUpdate::Rebuild ? BvhPolicy::Rebuild
@@ -425,13 +427,20 @@ Expected<FrameImage> render_shot_frame(Shot& shot, int frame, RenderProgress* pr
     auto img = render_frame(scene, s, progress, stats);
     if (!img) return img;
     img->frames_per_second = shot.desc.frames.fps;
-    select_aovs(shot.desc.output, *img);
+    if (shot.desc.render.denoise) {
+        DenoiseOptions opt;
+        opt.threads = s.threads;
+        if (auto r = denoise_frame(*img, opt, "frame " + std::to_string(frame)); !r) return fail(r.error());
+    }
+    select_aovs(shot.desc.output, *img, shot.desc.render.denoise);
     return img;
 }
 
-void select_aovs(const SceneOutput& out, FrameImage& image) {
+void select_aovs(const SceneOutput& out, FrameImage& image, bool denoised) {
     auto wanted = [&](const std::string& name) {
         if (name == "R" || name == "G" || name == "B" || name == "A") return true;
+        // A denoised frame keeps the features the denoiser used, so `md3render denoise` can redo it.
+        if (denoised && (name.rfind("albedo.", 0) == 0 || name.rfind("N.", 0) == 0 || name == "Z")) return true;
         auto has = [&](SceneAov a) { return std::find(out.aovs.begin(), out.aovs.end(), a) != out.aovs.end(); };
         if (name.rfind("albedo.", 0) == 0) return has(SceneAov::Albedo);
         if (name.rfind("N.", 0) == 0) return has(SceneAov::Normal);

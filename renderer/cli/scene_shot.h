@@ -33,7 +33,8 @@ std::unique_ptr<Shot> build_shot(const SceneDesc& desc, std::vector<Error>& erro
 // Poses, commits and renders frame `frame`.
 Expected<FrameImage> render_shot_frame(Shot& shot, int frame, RenderProgress* progress, RenderStats* stats);
 
-// Keeps only the channels the scene asked for (beauty always).
-void select_aovs(const SceneOutput& out, FrameImage& image);
+// Keeps only the channels the scene asked for (beauty always; other channels such as noisy.* and
+// half*.* always; with `denoised` also albedo, N and Z, the denoiser's features).
+void select_aovs(const SceneOutput& out, FrameImage& image, bool denoised = false);
 
 }  // namespace md3r::cli

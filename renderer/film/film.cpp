@@ -3,13 +3,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace md3r {
 
-Film::Film(int width, int height)
-    : w_(std::max(width, 0)), h_(std::max(height, 0)), px_(static_cast<size_t>(w_) * h_) {}
+Film::Film(int width, int height, bool halves)
+    : w_(std::max(width, 0)), h_(std::max(height, 0)), px_(static_cast<size_t>(w_) * h_),
+      halves_(halves ? 2 * px_.size() : 0) {}
 
-void Film::add(int x, int y, const FilmSample& s, vec2 offset, float weight) {
+void Film::add(int x, int y, const FilmSample& s, vec2 offset, float weight, int sample_index) {
     if (x < 0 || y < 0 || x >= w_ || y >= h_) return;
     PixelAccum& p = px_[static_cast<size_t>(y) * w_ + x];
     ++p.samples;
@@ -23,6 +25,15 @@ void Film::add(int x, int y, const FilmSample& s, vec2 offset, float weight) {
     } else {
         p.rgb += weight * L;
         p.alpha += weight * s.alpha;
+    }
+    if (!halves_.empty()) {
+        HalfAccum& h = halves_[2 * (static_cast<size_t>(y) * w_ + x) + (sample_index & 1)];
+        h.weight += weight;
+        if (!s.catcher) h.rgb += weight * L;  // as the beauty: a catcher sample adds weight only
+        if (s.hit) {
+            h.albedo += weight * s.albedo;
+            h.normal += weight * s.normal;
+        }
     }
     if (s.hit) {
         p.albedo += weight * s.albedo;
@@ -91,6 +102,27 @@ FrameImage Film::resolve(bool with_spp) const {
         img.channels.push_back(std::move(spp));
     }
     return img;
+}
+
+void Film::append_half_channels(FrameImage& img) const {
+    if (halves_.empty()) return;
+    const size_t n = px_.size();
+    const char* comp[3][3] = {{"R", "G", "B"}, {"albedo.R", "albedo.G", "albedo.B"}, {"N.x", "N.y", "N.z"}};
+    for (int half = 0; half < 2; ++half)
+        for (int kind = 0; kind < 3; ++kind)
+            for (int c = 0; c < 3; ++c) {
+                OutputChannel ch;
+                ch.name = "half" + std::to_string(half) + "." + comp[kind][c];
+                ch.half = kind != 0;  // colour in float: the variance estimate needs the precision
+                ch.data.assign(n, 0.0f);
+                for (size_t i = 0; i < n; ++i) {
+                    const HalfAccum& h = halves_[2 * i + half];
+                    if (!(h.weight > 0.0f)) continue;
+                    const vec3& v = kind == 0 ? h.rgb : (kind == 1 ? h.albedo : h.normal);
+                    ch.data[i] = v[c] / h.weight;
+                }
+                img.channels.push_back(std::move(ch));
+            }
 }
 
 }  // namespace md3r

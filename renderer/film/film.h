@@ -9,7 +9,10 @@
 // (half), N.x/N.y/N.z (half, world space, renormalised mean), Z (float, camera-space distance
 // along the view axis; 0 = no hit), id.object/id.part/id.surface (float, id + 1, 0 = background),
 // motion.x/motion.y (float, pixels, film position at shutter close minus open, y down); with
-// adaptive sampling also spp (float, camera samples the pixel received).
+// adaptive sampling also spp (float, camera samples the pixel received). With half-buffers on (the
+// denoiser's input, renderer/denoise) append_half_channels adds half0.R/G/B, half1.R/G/B (float),
+// half0.albedo.R/G/B, half1.albedo.R/G/B, half0.N.x/y/z, half1.N.x/y/z (half): the same weighted
+// means over the camera samples of even (half0) and odd (half1) sample index only.
 #pragma once
 
 #include <vector>
@@ -48,22 +51,35 @@ struct PixelAccum {
     uint32_t samples = 0;  // camera samples added (adaptive sampling: where samples went)
 };
 
+// The two half-buffers of one pixel: weighted sums over the samples of even / odd index.
+struct HalfAccum {
+    vec3 rgb{0.0f};
+    float weight = 0.0f;
+    vec3 albedo{0.0f};
+    vec3 normal{0.0f};
+};
+
 class Film {
 public:
-    Film(int width, int height);
+    // halves: also accumulate the even/odd half-buffers (40 more bytes per pixel per half).
+    Film(int width, int height, bool halves = false);
     int width() const { return w_; }
     int height() const { return h_; }
     // offset: sample position minus pixel centre (pixels); weight: filter weight (> 0). The radiance
     // must be finite: render_frame rejects and counts non-finite samples before they get here.
-    void add(int x, int y, const FilmSample& s, vec2 offset, float weight);
+    // sample_index: the camera sample's index in its pixel (its parity picks the half-buffer).
+    void add(int x, int y, const FilmSample& s, vec2 offset, float weight, int sample_index = 0);
     const PixelAccum& pixel(int x, int y) const { return px_[static_cast<size_t>(y) * w_ + x]; }
     // Resolve to channels (see header comment); with_spp adds the float channel "spp" (samples per
     // pixel, for adaptive sampling).
     FrameImage resolve(bool with_spp = false) const;
+    // Appends the half-buffer channels (see header comment); nothing when halves are off.
+    void append_half_channels(FrameImage& img) const;
 
 private:
     int w_, h_;
     std::vector<PixelAccum> px_;
+    std::vector<HalfAccum> halves_;  // 2 per pixel (even, odd) when on, else empty
 };
 
 }  // namespace md3r

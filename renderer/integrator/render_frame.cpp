@@ -104,7 +104,7 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
     ctx.diff_scale = std::max(0.125f, 1.0f / std::sqrt(static_cast<float>(settings.spp)));
 
     const FilterSampler filter(PixelFilter{settings.filter, settings.filter_radius});  // importance-sampled offsets
-    Film film(settings.width, settings.height);
+    Film film(settings.width, settings.height, settings.half_buffers);
     const std::vector<Tile> tiles = make_tiles(settings.width, settings.height, settings.tile_size);
     struct TileCounts {
         uint64_t rays = 0, rejected = 0, traced = 0;  // queries, NaN/Inf samples, camera samples
@@ -148,7 +148,7 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
                         ++c.rejected;  // counted and reported (stats, sidecar, log), never silently zeroed
                         fs.radiance = vec3(0.0f);
                     }
-                    film.add(x, y, fs, off, w);
+                    film.add(x, y, fs, off, w, s);
                     ++c.traced;
                     if (conv.add(s, fs.radiance * w, w)) break;
                 }
@@ -182,6 +182,7 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
 
     FrameImage img = film.resolve(settings.adaptive);
+    film.append_half_channels(img);
     img.world_to_camera = local.camera.world_to_camera(0.5f);
     img.world_to_ndc = local.camera.world_to_ndc(0.5f);
     img.frame = settings.frame;

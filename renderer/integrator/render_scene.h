@@ -42,6 +42,8 @@ struct RenderSettings {
     bool adaptive = false;
     float noise_threshold = 0.01f;
     int min_spp = 0;              // 0 = automatic: max(16, spp / 16), at most spp
+    // The film also keeps the even/odd half-buffers (half0.* / half1.* channels) the denoiser needs.
+    bool half_buffers = false;
     bool russian_roulette = true;
     int rr_start_depth = 3;
     // Next-event samples per light at the first surface a camera ray hits (1..8); deeper vertices

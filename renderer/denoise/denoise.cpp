@@ -1,0 +1,128 @@
+// renderer/denoise/denoise.cpp — input checks and the denoiser's pipeline: feature prefilter,
+// demodulation, cross-filtered first-order regression of the two halves, remodulation.
+#include "renderer/denoise/denoise.h"
+
+#include <cmath>
+#include <string>
+
+#include "renderer/denoise/kernels.h"
+
+namespace md3r {
+
+using denoise_detail::Plane;
+
+namespace {
+
+Expected<void> check_buffer(const std::vector<float>& v, const char* name, int w, int h, int c,
+                            const std::string& source) {
+    const size_t want = static_cast<size_t>(w) * h * c;
+    if (v.size() != want)
+        return fail(SourceLoc{source}, std::string("denoise: buffer '") + name + "' has " + std::to_string(v.size()) +
+                                           " values, expected " + std::to_string(want));
+    for (size_t i = 0; i < v.size(); ++i)
+        if (!std::isfinite(v[i])) {
+            const size_t p = i / c;
+            return fail(SourceLoc{source}, std::string("denoise: buffer '") + name + "' is not finite at pixel (" +
+                                               std::to_string(p % w) + ", " + std::to_string(p / w) + ")");
+        }
+    return {};
+}
+
+Expected<void> check_input(const DenoiseInput& in, const std::string& src) {
+    if (in.width <= 0 || in.height <= 0 || in.width > 65536 || in.height > 65536)
+        return fail(SourceLoc{src}, "denoise: invalid size " + std::to_string(in.width) + "x" + std::to_string(in.height));
+    const int w = in.width, h = in.height;
+    struct Item {
+        const std::vector<float>* v;
+        const char* name;
+        int c;
+    };
+    const Item items[] = {{&in.color[0], "half0 colour", 3},  {&in.color[1], "half1 colour", 3},
+                          {&in.albedo[0], "half0 albedo", 3}, {&in.albedo[1], "half1 albedo", 3},
+                          {&in.normal[0], "half0 normal", 3}, {&in.normal[1], "half1 normal", 3},
+                          {&in.depth, "depth", 1},            {&in.beauty, "beauty", 3}};
+    for (const Item& it : items) {
+        if (it.v == &in.beauty && in.beauty.empty()) continue;  // optional
+        if (auto r = check_buffer(*it.v, it.name, w, h, it.c, src); !r) return fail(r.error());
+    }
+    return {};
+}
+
+Plane plane_of(const std::vector<float>& v, int w, int h, int c) {
+    Plane p(w, h, c);
+    p.v = v;
+    return p;
+}
+
+// The features the regression uses: prefiltered albedo (3), prefiltered normal (3), depth (1).
+// Albedo and normal are NL-means filtered on themselves with the variance of their mean from their
+// two halves; depth is the nearest sample's (not a mean), so it carries no sample noise to remove.
+Plane prefiltered_features(const DenoiseInput& in, const DenoiseOptions& o, Plane& albedo_out) {
+    const int w = in.width, h = in.height;
+    Plane F(w, h, 7);
+    for (int which = 0; which < 2; ++which) {
+        const auto& src = which == 0 ? in.albedo : in.normal;
+        const Plane a = plane_of(src[0], w, h, 3), b = plane_of(src[1], w, h, 3);
+        const Plane m = denoise_detail::mean_of(a, b);
+        const Plane v = denoise_detail::half_variance(a, b, o.threads, 0.5f);
+        const Plane f = denoise_detail::nlmeans(m, m, v, o.feature_radius, 1, o.feature_k, o.threads);
+        for (size_t i = 0, n = static_cast<size_t>(w) * h; i < n; ++i)
+            for (int c = 0; c < 3; ++c) F.v[i * 7 + which * 3 + c] = f.v[i * 3 + c];
+        if (which == 0) albedo_out = f;
+    }
+    for (size_t i = 0, n = static_cast<size_t>(w) * h; i < n; ++i) F.v[i * 7 + 6] = in.depth[i];
+    return F;
+}
+
+// Demodulation divisor per pixel and channel: albedo + eps, 1 where nothing was hit.
+Plane divisor_of(const Plane& albedo, const DenoiseOptions& o) {
+    Plane d(albedo.w, albedo.h, 3);
+    for (size_t i = 0, n = static_cast<size_t>(albedo.w) * albedo.h; i < n; ++i) {
+        const float* a = &albedo.v[i * 3];
+        const bool hit = o.demodulate && (a[0] > 0.0f || a[1] > 0.0f || a[2] > 0.0f);
+        for (int c = 0; c < 3; ++c) d.v[i * 3 + c] = hit ? std::max(a[c], 0.0f) + o.albedo_eps : 1.0f;
+    }
+    return d;
+}
+
+}  // namespace
+
+Expected<DenoiseOutput> denoise(const DenoiseInput& in, const DenoiseOptions& opt, const std::string& source) {
+    if (auto r = check_input(in, source); !r) return fail(r.error());
+    const int w = in.width, h = in.height;
+    const size_t n = static_cast<size_t>(w) * h;
+    Plane albedo;
+    const Plane F = prefiltered_features(in, opt, albedo);
+    const Plane div = divisor_of(albedo, opt);
+    Plane c[2];
+    for (int k = 0; k < 2; ++k) {
+        c[k] = plane_of(in.color[k], w, h, 3);
+        for (size_t i = 0; i < n * 3; ++i) c[k].v[i] /= div.v[i];
+    }
+    const Plane var = denoise_detail::half_variance(c[0], c[1], opt.threads);
+    denoise_detail::RegressionParams rp;
+    rp.r = opt.radius;
+    rp.f = opt.patch;
+    rp.k = opt.k;
+    rp.first_order = opt.regression;
+    // Cross filtering: each half is fitted with weights from the other half's noise.
+    const Plane f0 = denoise_detail::regress(c[0], c[1], var, F, rp, opt.threads);
+    const Plane f1 = denoise_detail::regress(c[1], c[0], var, F, rp, opt.threads);
+    DenoiseOutput out;
+    out.width = w;
+    out.height = h;
+    out.color.resize(n * 3);
+    for (size_t i = 0; i < n; ++i) {
+        const float* v = &var.v[i * 3];
+        const bool exact = v[0] == 0.0f && v[1] == 0.0f && v[2] == 0.0f;
+        for (int ch = 0; ch < 3; ++ch) {
+            const size_t j = i * 3 + ch;
+            const float noisy = in.beauty.empty() ? 0.5f * (in.color[0][j] + in.color[1][j]) : in.beauty[j];
+            const float d = 0.5f * (f0.v[j] + f1.v[j]) * div.v[j];
+            out.color[j] = exact ? noisy : (std::isfinite(d) ? std::max(d, 0.0f) : noisy);
+        }
+    }
+    return out;
+}
+
+}  // namespace md3r

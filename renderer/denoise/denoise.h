@@ -1,0 +1,54 @@
+// renderer/denoise/denoise.h — the feature-guided Monte Carlo denoiser on plain float buffers: the
+// inputs (two half-buffers of beauty and features), the options and the one entry point.
+//
+// Method (docs/decisions/denoiser.md): colour is demodulated by the prefiltered albedo; each half of
+// the beauty is filtered by a per-pixel weighted first-order regression of colour on the features
+// (albedo, normal, depth) over a square window, with NL-means weights computed on the *other* half
+// (cross filtering, so weights and data have independent noise); the two filtered halves are
+// averaged and remodulated. Features are first NL-means prefiltered with variances from their own
+// two halves. Every output pixel is computed independently from the inputs (tbb::parallel_for over
+// rows, no reductions across pixels), so the result is bit-identical for any thread count.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "loaders/base/expected.h"
+
+namespace md3r {
+
+// Buffers are row-major, row 0 = top; RGB buffers interleave 3 floats per pixel, depth is 1 float.
+// Half 0 holds the camera samples of even index, half 1 the odd ones; each is its own weighted mean.
+struct DenoiseInput {
+    int width = 0, height = 0;
+    std::vector<float> beauty;     // the full noisy estimate (3/pixel); empty = mean of the halves
+    std::vector<float> color[2];   // beauty halves (3/pixel)
+    std::vector<float> albedo[2];  // first-hit albedo halves (3/pixel; 0 = background)
+    std::vector<float> normal[2];  // first-hit normal halves (3/pixel, unnormalised means are fine)
+    std::vector<float> depth;      // camera-space depth (1/pixel, 0 = background)
+};
+
+struct DenoiseOptions {
+    int radius = 6;            // regression window: (2r+1)^2 pixels
+    int patch = 1;             // NL-means patch: (2f+1)^2 pixels
+    float k = 0.45f;           // NL-means bandwidth on colour (relative to the noise)
+    int feature_radius = 3;    // feature prefilter window
+    float feature_k = 0.6f;    // feature prefilter bandwidth
+    float albedo_eps = 0.01f;  // demodulation: colour / (albedo + eps)
+    bool demodulate = true;
+    bool regression = true;    // false: NL-means weighted mean instead of the first-order fit
+    int threads = 0;           // 0 = all
+};
+
+struct DenoiseOutput {
+    int width = 0, height = 0;
+    std::vector<float> color;  // denoised RGB (3/pixel), finite, >= 0
+};
+
+// Fails (located at `source`, e.g. the EXR's name) on a size mismatch or a non-finite input value,
+// naming the buffer and the pixel. Pixels whose colour has zero variance (equal halves in the
+// whole 3x3 neighbourhood) are returned unchanged.
+Expected<DenoiseOutput> denoise(const DenoiseInput& in, const DenoiseOptions& opt = {},
+                                const std::string& source = "denoise");
+
+}  // namespace md3r

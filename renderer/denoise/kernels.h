@@ -1,0 +1,53 @@
+// renderer/denoise/kernels.h — the denoiser's building blocks on interleaved float planes: the
+// row-parallel loop, half-buffer variance, the NL-means patch weight, the NL-means filter (feature
+// prefilter) and the per-pixel weighted first-order regression. Internal to renderer/denoise.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+namespace md3r::denoise_detail {
+
+// An interleaved image: c floats per pixel, row-major, row 0 = top.
+struct Plane {
+    int w = 0, h = 0, c = 0;
+    std::vector<float> v;
+    Plane() = default;
+    Plane(int w_, int h_, int c_) : w(w_), h(h_), c(c_), v(static_cast<size_t>(w_) * h_ * c_, 0.0f) {}
+    float* at(int x, int y) { return v.data() + (static_cast<size_t>(y) * w + x) * c; }
+    const float* at(int x, int y) const { return v.data() + (static_cast<size_t>(y) * w + x) * c; }
+};
+
+// Runs fn(y) for every row in [0, h) on `threads` TBB workers (0 = all); each row's work must only
+// write that row, so the result does not depend on the thread count.
+void parallel_rows(int h, int threads, const std::function<void(int)>& fn);
+
+// (a + b) / 2 per value.
+Plane mean_of(const Plane& a, const Plane& b);
+
+// Variance of the mean of ONE half per pixel and channel, from the two independent halves:
+// E[(a - b)^2] = 2 sigma_half^2, estimated over the 3x3 neighbourhood (clamped at the borders).
+// scale multiplies the result (0.5 gives the variance of the mean of both halves).
+Plane half_variance(const Plane& a, const Plane& b, int threads, float scale = 1.0f);
+
+// NL-means weight of neighbour q for centre p on `guide` with per-pixel variance `var` (Rousselle
+// et al. 2012): mean over the (2f+1)^2 patch and channels of
+// ((u_p - u_q)^2 - (var_p + min(var_p, var_q))) / (1e-10 + k^2 (var_p + var_q)), w = exp(-max(0, d)).
+float patch_weight(const Plane& guide, const Plane& var, int px, int py, int qx, int qy, int f, float k);
+
+// NL-means filter of `data` with weights from (guide, var) over a (2r+1)^2 window.
+Plane nlmeans(const Plane& data, const Plane& guide, const Plane& var, int r, int f, float k, int threads);
+
+struct RegressionParams {
+    int r = 6, f = 1;
+    float k = 0.45f;
+    bool first_order = true;  // false: weighted mean (zeroth order)
+};
+
+// Per pixel: weights from (guide, var) over the window; fits y ~ beta0 + beta . (F_q - F_p) by
+// weighted least squares (features scaled to the window's range, small ridge) and returns beta0.
+// Falls back to the weighted mean when the normal equations are not positive definite.
+Plane regress(const Plane& y, const Plane& guide, const Plane& var, const Plane& features,
+              const RegressionParams& p, int threads);
+
+}  // namespace md3r::denoise_detail

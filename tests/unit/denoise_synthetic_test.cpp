@@ -1,0 +1,176 @@
+// Synthetic images with known noise through the denoiser (renderer/denoise): a flat field, a step
+// edge, a textured ramp with its albedo, zero-variance and black inputs, bad input, and bit-identical
+// results for any thread count. Each half-buffer gets independent Gaussian noise of known sigma.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <random>
+
+#include "renderer/denoise/denoise.h"
+
+namespace md3r {
+namespace {
+
+using Fn = std::function<float(int, int)>;
+
+struct Synthetic {
+    DenoiseInput in;
+    std::vector<float> truth;  // 3/pixel
+};
+
+// truth(x, y) = albedo(x, y) * shade(x, y) on all three channels; each half adds N(0, sigma^2)
+// noise (seeded); albedo halves are exact (a flat first hit), normal (0, 1, 0), depth 1.
+Synthetic make(int w, int h, const Fn& albedo, const Fn& shade, float sigma, unsigned seed = 7) {
+    Synthetic s;
+    s.in.width = w;
+    s.in.height = h;
+    const size_t n = static_cast<size_t>(w) * h;
+    std::mt19937 rng(seed);
+    std::normal_distribution<float> noise(0.0f, sigma);
+    for (int k = 0; k < 2; ++k) {
+        s.in.color[k].resize(n * 3);
+        s.in.albedo[k].resize(n * 3);
+        s.in.normal[k].assign(n * 3, 0.0f);
+    }
+    s.truth.resize(n * 3);
+    s.in.depth.assign(n, 1.0f);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            for (int c = 0; c < 3; ++c) {
+                const size_t j = (static_cast<size_t>(y) * w + x) * 3 + c;
+                const float a = albedo(x, y);
+                s.truth[j] = a * shade(x, y);
+                for (int k = 0; k < 2; ++k) {
+                    s.in.color[k][j] = s.truth[j] + (sigma > 0.0f ? noise(rng) : 0.0f);
+                    s.in.albedo[k][j] = a;
+                    s.in.normal[k][j] = c == 1 ? 1.0f : 0.0f;
+                }
+            }
+    return s;
+}
+
+std::vector<float> raw_of(const DenoiseInput& in) {
+    std::vector<float> r(in.color[0].size());
+    for (size_t i = 0; i < r.size(); ++i) r[i] = 0.5f * (in.color[0][i] + in.color[1][i]);
+    return r;
+}
+
+// RMSE over pixels with x in [x0, x1).
+double rmse(const std::vector<float>& a, const std::vector<float>& b, int w, int x0 = 0, int x1 = -1) {
+    if (x1 < 0) x1 = w;
+    double s = 0.0;
+    size_t n = 0;
+    for (size_t i = 0; i < a.size(); ++i) {
+        const int x = static_cast<int>((i / 3) % w);
+        if (x < x0 || x >= x1) continue;
+        s += (a[i] - b[i]) * (a[i] - b[i]);
+        ++n;
+    }
+    return std::sqrt(s / n);
+}
+
+bool all_finite(const std::vector<float>& v) {
+    for (float f : v)
+        if (!std::isfinite(f)) return false;
+    return true;
+}
+
+Fn constant(float v) {
+    return [v](int, int) { return v; };
+}
+
+TEST(Denoise, FlatFieldNoiseFallsByFactor) {
+    const Synthetic s = make(64, 48, constant(1.0f), constant(0.5f), 0.1f);
+    auto out = denoise(s.in);
+    ASSERT_TRUE(out) << out.error().str();
+    const double raw = rmse(raw_of(s.in), s.truth, 64), den = rmse(out->color, s.truth, 64);
+    // Raw: 0.1 / sqrt(2) = 0.071. A 13x13 window of equal weights averages ~169 pixels (up to 13x
+    // less noise; fewer at the borders, where the window is cut); demand 5x.
+    EXPECT_NEAR(raw, 0.0707, 0.005);
+    EXPECT_LT(den, raw / 5.0) << "raw " << raw << " denoised " << den;
+}
+
+TEST(Denoise, StepEdgeSurvives) {
+    const Synthetic s = make(64, 48, constant(1.0f), [](int x, int) { return x < 32 ? 0.2f : 0.8f; }, 0.05f);
+    auto out = denoise(s.in);
+    ASSERT_TRUE(out) << out.error().str();
+    const double raw_edge = rmse(raw_of(s.in), s.truth, 64, 30, 34);
+    const double den_edge = rmse(out->color, s.truth, 64, 30, 34);
+    // The 0.6 step is 17 raw sigmas: NL-means weights across it vanish, so the two columns each side
+    // keep (at least) the raw noise level and gain no blur bias (a blurred edge errs by ~0.3).
+    EXPECT_LT(den_edge, raw_edge) << "raw " << raw_edge << " denoised " << den_edge;
+    EXPECT_LT(rmse(out->color, s.truth, 64, 8, 24), rmse(raw_of(s.in), s.truth, 64, 8, 24) / 4.0);
+}
+
+TEST(Denoise, TexturedRampKeepsTexture) {
+    // Per-pixel texture (a 2-pixel checker of albedo 0.2 / 0.8) under a smooth light ramp.
+    const Fn tex = [](int x, int y) { return ((x / 2 + y / 2) % 2) ? 0.8f : 0.2f; };
+    const Fn ramp = [](int x, int) { return 0.3f + 0.7f * static_cast<float>(x) / 63.0f; };
+    const Synthetic s = make(64, 48, tex, ramp, 0.08f);
+    auto out = denoise(s.in);
+    ASSERT_TRUE(out) << out.error().str();
+    const double raw = rmse(raw_of(s.in), s.truth, 64), den = rmse(out->color, s.truth, 64);
+    // Lost texture would leave an error of ~0.25 (half the checker contrast at mid ramp).
+    EXPECT_LT(den, raw / 3.0) << "raw " << raw << " denoised " << den;
+    DenoiseOptions no_demod;
+    no_demod.demodulate = false;
+    auto plain = denoise(s.in, no_demod);
+    ASSERT_TRUE(plain);
+    EXPECT_LT(den, rmse(plain->color, s.truth, 64)) << "demodulation must help on texture";
+}
+
+TEST(Denoise, ZeroVarianceIsUnchanged) {
+    const Fn tex = [](int x, int y) { return static_cast<float>((x * 7 + y * 13) % 17) / 16.0f; };
+    Synthetic s = make(40, 30, tex, constant(0.7f), 0.0f);
+    s.in.beauty = s.truth;
+    auto out = denoise(s.in);
+    ASSERT_TRUE(out) << out.error().str();
+    EXPECT_EQ(0, std::memcmp(out->color.data(), s.truth.data(), s.truth.size() * sizeof(float)));
+}
+
+TEST(Denoise, BlackInputStaysBlackAndFinite) {
+    Synthetic s = make(16, 12, constant(0.0f), constant(0.0f), 0.0f);
+    s.in.depth.assign(16 * 12, 0.0f);
+    auto out = denoise(s.in);
+    ASSERT_TRUE(out) << out.error().str();
+    for (float v : out->color) ASSERT_EQ(v, 0.0f);
+    // Black with noise on one pixel only: still finite everywhere.
+    s.in.color[0][3 * 50] = 5.0f;
+    auto spot = denoise(s.in);
+    ASSERT_TRUE(spot);
+    EXPECT_TRUE(all_finite(spot->color));
+}
+
+TEST(Denoise, BitIdenticalForAnyThreadCount) {
+    const Fn tex = [](int x, int y) { return ((x / 3 + y / 2) % 2) ? 0.9f : 0.3f; };
+    const Synthetic s = make(57, 33, tex, [](int x, int y) { return 0.2f + 0.01f * (x + y); }, 0.1f);
+    std::vector<float> first;
+    for (int threads : {1, 2, 4}) {
+        DenoiseOptions o;
+        o.threads = threads;
+        auto out = denoise(s.in, o);
+        ASSERT_TRUE(out);
+        if (first.empty()) first = out->color;
+        else EXPECT_EQ(0, std::memcmp(first.data(), out->color.data(), first.size() * sizeof(float))) << threads;
+    }
+}
+
+TEST(Denoise, BadInputIsALocatedError) {
+    Synthetic s = make(8, 8, constant(1.0f), constant(0.5f), 0.1f);
+    s.in.color[1][3 * (2 * 8 + 5) + 1] = std::nanf("");
+    auto out = denoise(s.in, {}, "shot.0001.exr");
+    ASSERT_FALSE(out);
+    EXPECT_NE(out.error().str().find("shot.0001.exr"), std::string::npos) << out.error().str();
+    EXPECT_NE(out.error().str().find("half1 colour"), std::string::npos) << out.error().str();
+    EXPECT_NE(out.error().str().find("(5, 2)"), std::string::npos) << out.error().str();
+    s = make(8, 8, constant(1.0f), constant(0.5f), 0.1f);
+    s.in.depth.resize(3);
+    auto sized = denoise(s.in);
+    ASSERT_FALSE(sized);
+    EXPECT_NE(sized.error().str().find("depth"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace md3r
