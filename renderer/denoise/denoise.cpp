@@ -54,12 +54,13 @@ Plane plane_of(const std::vector<float>& v, int w, int h, int c) {
     return p;
 }
 
-// The features the regression uses: prefiltered albedo (3), prefiltered normal (3), depth (1).
+// The features the regression uses: prefiltered normal (3), depth (1), optionally prefiltered albedo (3).
 // Albedo and normal are NL-means filtered on themselves with the variance of their mean from their
 // two halves; depth is the nearest sample's (not a mean), so it carries no sample noise to remove.
 Plane prefiltered_features(const DenoiseInput& in, const DenoiseOptions& o, Plane& albedo_out) {
     const int w = in.width, h = in.height;
-    Plane F(w, h, 7);
+    const int nf = o.albedo_feature ? 7 : 4;
+    Plane F(w, h, nf);
     for (int which = 0; which < 2; ++which) {
         const auto& src = which == 0 ? in.albedo : in.normal;
         const Plane a = plane_of(src[0], w, h, 3), b = plane_of(src[1], w, h, 3);
@@ -67,10 +68,13 @@ Plane prefiltered_features(const DenoiseInput& in, const DenoiseOptions& o, Plan
         const Plane v = denoise_detail::half_variance(a, b, o.threads, 0.5f);
         const Plane f = denoise_detail::nlmeans(m, m, v, o.feature_radius, 1, o.feature_k, o.threads);
         for (size_t i = 0, n = static_cast<size_t>(w) * h; i < n; ++i)
-            for (int c = 0; c < 3; ++c) F.v[i * 7 + which * 3 + c] = f.v[i * 3 + c];
+            for (int c = 0; c < 3; ++c) {
+                if (which == 1) F.v[i * nf + c] = f.v[i * 3 + c];
+                else if (o.albedo_feature) F.v[i * nf + 4 + c] = f.v[i * 3 + c];
+            }
         if (which == 0) albedo_out = f;
     }
-    for (size_t i = 0, n = static_cast<size_t>(w) * h; i < n; ++i) F.v[i * 7 + 6] = in.depth[i];
+    for (size_t i = 0, n = static_cast<size_t>(w) * h; i < n; ++i) F.v[i * nf + 3] = in.depth[i];
     return F;
 }
 

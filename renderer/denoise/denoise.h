@@ -3,7 +3,7 @@
 //
 // Method (docs/decisions/denoiser.md): colour is demodulated by the prefiltered albedo; each half of
 // the beauty is filtered by a per-pixel weighted first-order regression of colour on the features
-// (albedo, normal, depth) over a square window, with NL-means weights computed on the *other* half
+// (normal and depth; optionally albedo) over a square window, with NL-means weights computed on the *other* half
 // (cross filtering, so weights and data have independent noise); the two filtered halves are
 // averaged and remodulated. Features are first NL-means prefiltered with variances from their own
 // two halves. Every output pixel is computed independently from the inputs (tbb::parallel_for over
@@ -37,6 +37,7 @@ struct DenoiseOptions {
     float albedo_eps = 0.01f;  // demodulation: colour / (albedo + eps)
     bool demodulate = true;
     bool regression = true;    // false: NL-means weighted mean instead of the first-order fit
+    bool albedo_feature = false;  // also regress on albedo (off: demodulation already divides it out)
     int threads = 0;           // 0 = all
 };
 

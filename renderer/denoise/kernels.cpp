@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 
 #include <tbb/blocked_range.h>
@@ -15,6 +17,17 @@ namespace md3r::denoise_detail {
 namespace {
 
 int clampi(int v, int lo, int hi) { return v < lo ? lo : (v > hi ? hi : v); }
+
+// exp(-x) for x in [0, 10] to ~1e-4 relative: 2^(-x log2 e) as an exponent-bit shift times a
+// degree-4 polynomial of the fraction (the NL-means weights need no more; std::exp is ~5x slower).
+inline float exp_neg(float x) {
+    const float t = -x * 1.44269504f;
+    const float fl = std::floor(t);
+    const float fr = t - fl;  // [0, 1)
+    const float p = 1.0f + fr * (0.69314718f + fr * (0.24022651f + fr * (0.05550411f + fr * 0.00961813f)));
+    const int e = static_cast<int>(fl);  // [-15, 0]
+    return p * std::bit_cast<float>(static_cast<uint32_t>(e + 127) << 23);
+}
 
 constexpr int kMaxFeatures = 8;
 constexpr int kMaxDim = kMaxFeatures + 1;
@@ -109,89 +122,183 @@ float patch_weight(const Plane& guide, const Plane& var, int px, int py, int qx,
     return std::exp(-std::max(0.0f, sum / static_cast<float>(n)));
 }
 
+namespace {
+
+constexpr int kBlockRows = 4;  // rows per parallel task of the windowed filters
+
+// t[ex] for ex in [0, W + 2f): the channel sum of the distance term between pixel (ex - f, ay) and
+// (ex - f + dx, by), both clamped into the image; tmp holds W * C floats. The interior runs over
+// contiguous values (vectorisable), the clamped ends one by one.
+void patch_terms(const Plane& guide, const Plane& var, int ay, int by, int dx, int f, float k2,
+                 std::vector<float>& tmp, float* t) {
+    const int W = guide.w, C = guide.c, ew = W + 2 * f;
+    auto term = [&](int ax, int bx) {
+        const float *up = guide.at(ax, ay), *uq = guide.at(bx, by), *vp = var.at(ax, ay), *vq = var.at(bx, by);
+        float sum = 0.0f;
+        for (int c = 0; c < C; ++c) {
+            const float d = up[c] - uq[c];
+            sum += (d * d - (vp[c] + std::min(vp[c], vq[c]))) / (1e-10f + k2 * (vp[c] + vq[c]));
+        }
+        return sum;
+    };
+    const int a0 = std::max(0, -dx), a1 = std::min(W, W - dx);  // ax with ax and ax + dx inside
+    for (int ex = 0; ex < ew; ++ex) {
+        const int ax = ex - f;
+        if (ax >= a0 && ax < a1) {
+            ex = a1 - 1 + f;  // interior below
+            continue;
+        }
+        t[ex] = term(clampi(ax, 0, W - 1), clampi(ax + dx, 0, W - 1));
+    }
+    if (a1 <= a0) return;
+    const int m = (a1 - a0) * C;
+    const float *up = guide.at(a0, ay), *uq = guide.at(a0 + dx, by), *vp = var.at(a0, ay), *vq = var.at(a0 + dx, by);
+    float* o = tmp.data();
+    for (int i = 0; i < m; ++i) {
+        const float d = up[i] - uq[i];
+        o[i] = (d * d - (vp[i] + std::min(vp[i], vq[i]))) / (1e-10f + k2 * (vp[i] + vq[i]));
+    }
+    for (int ax = a0; ax < a1; ++ax) {
+        float sum = 0.0f;
+        for (int c = 0; c < C; ++c) sum += o[(ax - a0) * C + c];
+        t[ax + f] = sum;
+    }
+}
+
+// Calls visit(x, y, qx, qy, w) for every pixel (x, y) of rows [y0, y1) and every neighbour q in
+// the image within its (2r+1)^2 window, with w = patch_weight(guide, var, x, y, qx, qy, f, k) >= 1e-4,
+// offsets in a fixed order. The patch distance is computed once per (pixel, offset) and box-summed
+// over the patch, clamped at the borders exactly as patch_weight clamps.
+template <class Visit>
+void for_weights(const Plane& guide, const Plane& var, int r, int f, float k, int y0, int y1, Visit&& visit) {
+    const int W = guide.w, H = guide.h, C = guide.c;
+    const int ew = W + 2 * f, eh = (y1 - y0) + 2 * f;
+    std::vector<float> T(static_cast<size_t>(ew) * eh), S(static_cast<size_t>(W) * eh), tmp(static_cast<size_t>(W) * C);
+    const float k2 = k * k, inv_n = 1.0f / static_cast<float>((2 * f + 1) * (2 * f + 1) * C);
+    for (int dy = -r; dy <= r; ++dy) {
+        if (y1 + dy <= 0 || y0 + dy >= H) continue;  // no neighbour of this row offset is inside
+        for (int dx = -r; dx <= r; ++dx) {
+            for (int ey = 0; ey < eh; ++ey) {  // distance term of each (clamped) patch position
+                const int ay = clampi(y0 - f + ey, 0, H - 1), by = clampi(y0 - f + ey + dy, 0, H - 1);
+                patch_terms(guide, var, ay, by, dx, f, k2, tmp, &T[static_cast<size_t>(ey) * ew]);
+                const float* t = &T[static_cast<size_t>(ey) * ew];
+                float* s = &S[static_cast<size_t>(ey) * W];  // horizontal box over the patch
+                for (int x = 0; x < W; ++x) {
+                    float h = 0.0f;
+                    for (int i = 0; i <= 2 * f; ++i) h += t[x + i];
+                    s[x] = h;
+                }
+            }
+            for (int y = y0; y < y1; ++y) {
+                const int qy = y + dy;
+                if (qy < 0 || qy >= H) continue;
+                for (int x = std::max(0, -dx); x < std::min(W, W - dx); ++x) {
+                    float d = 0.0f;  // vertical box over the patch
+                    for (int i = 0; i <= 2 * f; ++i) d += S[static_cast<size_t>(y - y0 + i) * W + x];
+                    d *= inv_n;
+                    if (d > 9.2f) continue;  // weight < 1e-4
+                    visit(x, y, x + dx, qy, exp_neg(std::max(0.0f, d)));
+                }
+            }
+        }
+    }
+}
+
+// Runs block(y0, y1) for consecutive row blocks in parallel.
+void parallel_blocks(int h, int threads, const std::function<void(int, int)>& block) {
+    const int blocks = (h + kBlockRows - 1) / kBlockRows;
+    parallel_rows(blocks, threads, [&](int b) { block(b * kBlockRows, std::min(h, (b + 1) * kBlockRows)); });
+}
+
+}  // namespace
+
 Plane nlmeans(const Plane& data, const Plane& guide, const Plane& var, int r, int f, float k, int threads) {
     Plane out(data.w, data.h, data.c);
-    parallel_rows(data.h, threads, [&](int y) {
-        std::vector<double> acc(static_cast<size_t>(data.c));
-        for (int x = 0; x < data.w; ++x) {
-            std::fill(acc.begin(), acc.end(), 0.0);
-            double wsum = 0.0;
-            for (int qy = std::max(0, y - r); qy <= std::min(data.h - 1, y + r); ++qy)
-                for (int qx = std::max(0, x - r); qx <= std::min(data.w - 1, x + r); ++qx) {
-                    const float w = patch_weight(guide, var, x, y, qx, qy, f, k);
-                    if (w < 1e-4f) continue;
-                    const float* d = data.at(qx, qy);
-                    for (int c = 0; c < data.c; ++c) acc[c] += static_cast<double>(w) * d[c];
-                    wsum += w;
-                }
-            float* o = out.at(x, y);
-            for (int c = 0; c < data.c; ++c) o[c] = static_cast<float>(acc[c] / wsum);  // wsum >= 1 (self)
-        }
+    parallel_blocks(data.h, threads, [&](int y0, int y1) {
+        const size_t n = static_cast<size_t>(y1 - y0) * data.w;
+        std::vector<double> acc(n * data.c, 0.0), wsum(n, 0.0);
+        for_weights(guide, var, r, f, k, y0, y1, [&](int x, int y, int qx, int qy, float w) {
+            const size_t i = static_cast<size_t>(y - y0) * data.w + x;
+            const float* d = data.at(qx, qy);
+            for (int c = 0; c < data.c; ++c) acc[i * data.c + c] += static_cast<double>(w) * d[c];
+            wsum[i] += w;
+        });
+        for (int y = y0; y < y1; ++y)
+            for (int x = 0; x < data.w; ++x) {
+                const size_t i = static_cast<size_t>(y - y0) * data.w + x;
+                float* o = out.at(x, y);
+                for (int c = 0; c < data.c; ++c) o[c] = static_cast<float>(acc[i * data.c + c] / wsum[i]);  // >= 1
+            }
     });
     return out;
 }
 
 namespace {
 
-struct Window {
-    int x0, x1, y0, y1;
+// The normal equations of one pixel's fit (lower triangle of X^T W X, X^T W y) and the range of
+// the values fitted.
+struct FitAccum {
+    std::array<double, kMaxDim * (kMaxDim + 1) / 2> P{};  // packed lower triangle, row i at i(i+1)/2
+    std::array<double, kMaxDim * 3> b{};
+    std::array<float, kMaxFeatures> scale{};
+    float lo[3] = {1e30f, 1e30f, 1e30f}, hi[3] = {-1e30f, -1e30f, -1e30f};
 };
 
-// Weighted first-order fit at (x, y) into out; the weighted mean when p.first_order is off or the
-// system is singular.
-void fit_pixel(const Plane& y, const Plane& guide, const Plane& var, const Plane& F, const RegressionParams& p,
-               int x, int yy, const Window& win, float* out) {
-    const int D = p.first_order ? std::min(F.c, kMaxFeatures) : 0, n = D + 1;
-    const float* fp = F.at(x, yy);
-    std::array<float, kMaxFeatures> scale{};
-    for (int qy = win.y0; qy <= win.y1; ++qy)
-        for (int qx = win.x0; qx <= win.x1; ++qx) {
+// 1 / (largest |F_q - F_p| over the window) per feature, 0 for a constant feature.
+void feature_scales(const Plane& F, int D, int x, int y, int r, FitAccum& a) {
+    const float* fp = F.at(x, y);
+    for (int qy = std::max(0, y - r); qy <= std::min(F.h - 1, y + r); ++qy)
+        for (int qx = std::max(0, x - r); qx <= std::min(F.w - 1, x + r); ++qx) {
             const float* fq = F.at(qx, qy);
-            for (int j = 0; j < D; ++j) scale[j] = std::max(scale[j], std::fabs(fq[j] - fp[j]));
+            for (int j = 0; j < D; ++j) a.scale[j] = std::max(a.scale[j], std::fabs(fq[j] - fp[j]));
         }
-    for (int j = 0; j < D; ++j) scale[j] = scale[j] > 1e-6f ? 1.0f / scale[j] : 0.0f;
-    std::array<double, kMaxDim * kMaxDim> A{};
-    std::array<double, kMaxDim * 3> b{};
-    std::array<double, kMaxDim> xq{};
-    float lo[3] = {1e30f, 1e30f, 1e30f}, hi[3] = {-1e30f, -1e30f, -1e30f};
-    for (int qy = win.y0; qy <= win.y1; ++qy)
-        for (int qx = win.x0; qx <= win.x1; ++qx) {
-            const double w = patch_weight(guide, var, x, yy, qx, qy, p.f, p.k);
-            if (w < 1e-4) continue;
-            const float* fq = F.at(qx, qy);
-            const float* yq = y.at(qx, qy);
-            xq[0] = 1.0;
-            for (int j = 0; j < D; ++j) xq[j + 1] = (fq[j] - fp[j]) * scale[j];
-            for (int i = 0; i < n; ++i) {
-                for (int j = 0; j <= i; ++j) A[i * kMaxDim + j] += w * xq[i] * xq[j];
-                for (int c = 0; c < 3; ++c) b[i * 3 + c] += w * xq[i] * yq[c];
-            }
-            for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], yq[c]), hi[c] = std::max(hi[c], yq[c]);
-        }
-    const double wsum = A[0];  // >= 1: the centre's own weight
-    for (int c = 0; c < 3; ++c) out[c] = static_cast<float>(b[c] / wsum);
+    for (int j = 0; j < D; ++j) a.scale[j] = a.scale[j] > 1e-6f ? 1.0f / a.scale[j] : 0.0f;
+}
+
+// beta0 of the ridge-regularised fit into out; the weighted mean when the system is singular.
+void solve_fit(FitAccum& a, int n, float* out) {
+    const double wsum = a.P[0];  // >= 1: the centre's own weight
+    for (int c = 0; c < 3; ++c) out[c] = static_cast<float>(a.b[c] / wsum);
     if (n == 1) return;
+    std::array<double, kMaxDim * kMaxDim> A;
+    for (int i = 0, k = 0; i < n; ++i)
+        for (int j = 0; j <= i; ++j) A[i * kMaxDim + j] = a.P[k++];
     for (int j = 1; j < n; ++j) A[j * kMaxDim + j] += 1e-3 * wsum;  // ridge on the slopes only
-    if (!cholesky_solve(A, b, n)) return;
+    if (!cholesky_solve(A, a.b, n)) return;
     float fit[3];
     for (int c = 0; c < 3; ++c) {
-        fit[c] = static_cast<float>(b[c]);
+        fit[c] = static_cast<float>(a.b[c]);
         if (!std::isfinite(fit[c])) return;
     }
-    for (int c = 0; c < 3; ++c) out[c] = std::clamp(fit[c], lo[c], hi[c]);  // never outside the fitted values
+    for (int c = 0; c < 3; ++c) out[c] = std::clamp(fit[c], a.lo[c], a.hi[c]);  // never outside the fitted values
 }
 
 }  // namespace
 
-Plane regress(const Plane& y, const Plane& guide, const Plane& var, const Plane& features, const RegressionParams& p,
+Plane regress(const Plane& y, const Plane& guide, const Plane& var, const Plane& F, const RegressionParams& p,
               int threads) {
     Plane out(y.w, y.h, y.c);
-    parallel_rows(y.h, threads, [&](int yy) {
-        for (int x = 0; x < y.w; ++x) {
-            const Window win{std::max(0, x - p.r), std::min(y.w - 1, x + p.r), std::max(0, yy - p.r),
-                             std::min(y.h - 1, yy + p.r)};
-            fit_pixel(y, guide, var, features, p, x, yy, win, out.at(x, yy));
-        }
+    const int D = p.first_order ? std::min(F.c, kMaxFeatures) : 0, n = D + 1;
+    parallel_blocks(y.h, threads, [&](int y0, int y1) {
+        std::vector<FitAccum> acc(static_cast<size_t>(y1 - y0) * y.w);
+        for (int yy = y0; yy < y1; ++yy)
+            for (int x = 0; x < y.w; ++x) feature_scales(F, D, x, yy, p.r, acc[static_cast<size_t>(yy - y0) * y.w + x]);
+        for_weights(guide, var, p.r, p.f, p.k, y0, y1, [&](int x, int yy, int qx, int qy, float w) {
+            FitAccum& a = acc[static_cast<size_t>(yy - y0) * y.w + x];
+            const float *fp = F.at(x, yy), *fq = F.at(qx, qy), *yq = y.at(qx, qy);
+            std::array<double, kMaxDim> xq;
+            xq[0] = 1.0;
+            for (int j = 0; j < D; ++j) xq[j + 1] = (fq[j] - fp[j]) * a.scale[j];
+            double* P = a.P.data();
+            for (int i = 0; i < n; ++i) {
+                const double wx = w * xq[i];
+                for (int j = 0; j <= i; ++j) *P++ += wx * xq[j];
+                for (int c = 0; c < 3; ++c) a.b[i * 3 + c] += wx * yq[c];
+            }
+            for (int c = 0; c < 3; ++c) a.lo[c] = std::min(a.lo[c], yq[c]), a.hi[c] = std::max(a.hi[c], yq[c]);
+        });
+        for (int yy = y0; yy < y1; ++yy)
+            for (int x = 0; x < y.w; ++x) solve_fit(acc[static_cast<size_t>(yy - y0) * y.w + x], n, out.at(x, yy));
     });
     return out;
 }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <iostream>
 #include <random>
 
 #include "renderer/denoise/denoise.h"
@@ -88,6 +89,7 @@ TEST(Denoise, FlatFieldNoiseFallsByFactor) {
     const double raw = rmse(raw_of(s.in), s.truth, 64), den = rmse(out->color, s.truth, 64);
     // Raw: 0.1 / sqrt(2) = 0.071. A 13x13 window of equal weights averages ~169 pixels (up to 13x
     // less noise; fewer at the borders, where the window is cut); demand 5x.
+    std::cout << "[ measured ] flat field RMSE raw " << raw << " denoised " << den << " (" << raw / den << "x)\n";
     EXPECT_NEAR(raw, 0.0707, 0.005);
     EXPECT_LT(den, raw / 5.0) << "raw " << raw << " denoised " << den;
 }
@@ -100,7 +102,8 @@ TEST(Denoise, StepEdgeSurvives) {
     const double den_edge = rmse(out->color, s.truth, 64, 30, 34);
     // The 0.6 step is 17 raw sigmas: NL-means weights across it vanish, so the two columns each side
     // keep (at least) the raw noise level and gain no blur bias (a blurred edge errs by ~0.3).
-    EXPECT_LT(den_edge, raw_edge) << "raw " << raw_edge << " denoised " << den_edge;
+    std::cout << "[ measured ] step edge RMSE near the edge raw " << raw_edge << " denoised " << den_edge << "\n";
+    EXPECT_LT(den_edge, raw_edge / 2.0) << "raw " << raw_edge << " denoised " << den_edge;
     EXPECT_LT(rmse(out->color, s.truth, 64, 8, 24), rmse(raw_of(s.in), s.truth, 64, 8, 24) / 4.0);
 }
 
@@ -118,6 +121,8 @@ TEST(Denoise, TexturedRampKeepsTexture) {
     no_demod.demodulate = false;
     auto plain = denoise(s.in, no_demod);
     ASSERT_TRUE(plain);
+    std::cout << "[ measured ] textured ramp RMSE raw " << raw << " denoised " << den << " without demodulation "
+              << rmse(plain->color, s.truth, 64) << "\n";
     EXPECT_LT(den, rmse(plain->color, s.truth, 64)) << "demodulation must help on texture";
 }
 
