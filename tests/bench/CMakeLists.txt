@@ -6,3 +6,7 @@ target_link_libraries(bench_bvh PRIVATE md3r_accel TBB::tbb)
 # bench_render: pose + commit + render per frame on a real OpenArena character (needs the data).
 add_executable(bench_render bench_render.cpp)
 target_link_libraries(bench_render PRIVATE md3r_cli)
+
+# bench_denoise: RMSE against a reference, cost and flicker of the denoiser (docs/decisions/denoiser.md).
+add_executable(bench_denoise bench_denoise.cpp)
+target_link_libraries(bench_denoise PRIVATE md3r_denoise md3r_output)

@@ -1,0 +1,113 @@
+// tests/bench/bench_denoise.cpp — the denoiser's measurements (docs/decisions/denoiser.md,
+// docs/performance.md): re-denoises frames rendered with --denoise under the given options and
+// prints, per frame, RMSE against a reference of the noisy beauty (noisy.R/G/B) and of the
+// denoised one over the whole image, the character (id.part > 0) and the rest, the denoiser's
+// wall and CPU seconds; with several frames also the frame-to-frame flicker (RMS of consecutive
+// differences) of both over the non-character pixels.
+//   bench_denoise REF.exr FRAME.exr... [--radius R] [--patch F] [--k K] [--albedo-feature]
+//                 [--no-regression] [--no-demod] [--threads N] [--plain REF2.exr]
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <string>
+#include <vector>
+
+#include "renderer/denoise/frame_denoise.h"
+#include "renderer/output/exr_writer.h"
+
+using namespace md3r;
+
+namespace {
+
+struct Region {
+    double sum = 0.0;
+    size_t n = 0;
+    double rms() const { return n ? std::sqrt(sum / static_cast<double>(n)) : 0.0; }
+};
+
+// Squared RGB differences of a's prefix channels and b's beauty, split by the character mask.
+void compare(const FrameImage& a, const std::string& pa, const FrameImage& b, const std::string& pb,
+             const std::vector<bool>& character, Region out[3]) {
+    for (const char* c : {"R", "G", "B"}) {
+        const OutputChannel* x = a.find(pa + c);
+        const OutputChannel* y = b.find(pb + c);
+        if (!x || !y) {
+            std::fprintf(stderr, "missing channel %s%s or %s%s\n", pa.c_str(), c, pb.c_str(), c);
+            std::exit(2);
+        }
+        for (size_t i = 0; i < x->data.size(); ++i) {
+            const double d = static_cast<double>(x->data[i]) - y->data[i];
+            out[0].sum += d * d, ++out[0].n;
+            Region& r = character[i] ? out[1] : out[2];
+            r.sum += d * d, ++r.n;
+        }
+    }
+}
+
+FrameImage load(const std::string& path) {
+    auto img = read_exr(path);
+    if (!img) {
+        std::fprintf(stderr, "%s\n", img.error().str().c_str());
+        std::exit(2);
+    }
+    return std::move(*img);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    DenoiseOptions opt;
+    std::vector<std::string> files;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        auto next = [&] { return i + 1 < argc ? std::string(argv[++i]) : std::string("0"); };
+        if (a == "--radius") opt.radius = std::stoi(next());
+        else if (a == "--patch") opt.patch = std::stoi(next());
+        else if (a == "--k") opt.k = std::stof(next());
+        else if (a == "--albedo-feature") opt.albedo_feature = true;
+        else if (a == "--no-regression") opt.regression = false;
+        else if (a == "--no-demod") opt.demodulate = false;
+        else if (a == "--threads") opt.threads = std::stoi(next());
+        else files.push_back(a);
+    }
+    if (files.size() < 2) {
+        std::fprintf(stderr, "usage: bench_denoise REF.exr FRAME.exr... [options]\n");
+        return 2;
+    }
+    const FrameImage ref = load(files[0]);
+    const OutputChannel* part = ref.find("id.part");
+    std::vector<bool> character(static_cast<size_t>(ref.width) * ref.height, false);
+    for (size_t i = 0; part && i < character.size(); ++i) character[i] = part->data[i] > 0.0f;
+    std::vector<FrameImage> frames;
+    std::printf("frame  raw(all char rest)  denoised(all char rest)  ratio(all char rest)  wall_s cpu_s\n");
+    for (size_t f = 1; f < files.size(); ++f) {
+        FrameImage img = load(files[f]);
+        const auto t0 = std::chrono::steady_clock::now();
+        const std::clock_t c0 = std::clock();
+        if (auto r = denoise_frame(img, opt, files[f]); !r) {
+            std::fprintf(stderr, "%s\n", r.error().str().c_str());
+            return 2;
+        }
+        const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        Region raw[3], den[3];
+        compare(img, "noisy.", ref, "", character, raw);
+        compare(img, "", ref, "", character, den);
+        std::printf("%s  %.5f %.5f %.5f  %.5f %.5f %.5f  %.2f %.2f %.2f  %.3f %.3f\n", files[f].c_str(), raw[0].rms(),
+                    raw[1].rms(), raw[2].rms(), den[0].rms(), den[1].rms(), den[2].rms(), raw[0].rms() / den[0].rms(),
+                    raw[1].rms() / den[1].rms(), raw[2].rms() / den[2].rms(), wall, cpu);
+        frames.push_back(std::move(img));
+    }
+    if (frames.size() > 1) {
+        Region raw[3], den[3];
+        for (size_t f = 1; f < frames.size(); ++f) {
+            compare(frames[f], "noisy.", frames[f - 1], "noisy.", character, raw);
+            compare(frames[f], "", frames[f - 1], "", character, den);
+        }
+        std::printf("flicker (RMS of consecutive differences, non-character pixels): raw %.5f denoised %.5f (%.2fx)\n",
+                    raw[2].rms(), den[2].rms(), raw[2].rms() / den[2].rms());
+    }
+    return 0;
+}
