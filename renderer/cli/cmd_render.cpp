@@ -66,7 +66,7 @@ bool load_scene(const RenderArgs& a, SceneDesc& out) {
     for (const auto& s : a.sets)
         if (!check(apply_override(*scene, s))) return false;
     if (a.spp > 0 && !check(set_spp(*scene, a.spp))) return false;
-    if (a.denoise) scene->render.denoise = true;
+    if (a.denoise && !check(apply_override(*scene, "render.denoise=true"))) return false;
     if (!a.res.empty()) {
         int w = 0, h = 0;
         if (!check(parse_resolution(a.res, w, h)) || !check(set_resolution(*scene, w, h))) return false;
