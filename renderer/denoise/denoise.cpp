@@ -59,7 +59,7 @@ Plane plane_of(const std::vector<float>& v, int w, int h, int c) {
 // two halves; depth is the nearest sample's (not a mean), so it carries no sample noise to remove.
 Plane prefiltered_features(const DenoiseInput& in, const DenoiseOptions& o, Plane& albedo_out) {
     const int w = in.width, h = in.height;
-    const int nf = o.albedo_feature ? 7 : 4;
+    const int nf = 7;  // normal, depth, albedo (the fit uses the first 4, or all 7 with albedo_feature)
     Plane F(w, h, nf);
     for (int which = 0; which < 2; ++which) {
         const auto& src = which == 0 ? in.albedo : in.normal;
@@ -70,7 +70,7 @@ Plane prefiltered_features(const DenoiseInput& in, const DenoiseOptions& o, Plan
         for (size_t i = 0, n = static_cast<size_t>(w) * h; i < n; ++i)
             for (int c = 0; c < 3; ++c) {
                 if (which == 1) F.v[i * nf + c] = f.v[i * 3 + c];
-                else if (o.albedo_feature) F.v[i * nf + 4 + c] = f.v[i * 3 + c];
+                else F.v[i * nf + 4 + c] = f.v[i * 3 + c];
             }
         if (which == 0) albedo_out = f;
     }
@@ -109,6 +109,11 @@ Expected<DenoiseOutput> denoise(const DenoiseInput& in, const DenoiseOptions& op
     rp.f = opt.patch;
     rp.k = opt.k;
     rp.first_order = opt.regression;
+    rp.regressors = opt.albedo_feature ? 7 : 4;
+    rp.feature_weights = opt.feature_weights;
+    rp.sigma_normal = opt.sigma_normal;
+    rp.sigma_depth = opt.sigma_depth;
+    rp.sigma_albedo = opt.sigma_albedo;
     // Cross filtering: each half is fitted with weights from the other half's noise.
     const Plane f0 = denoise_detail::regress(c[0], c[1], var, F, rp, opt.threads);
     const Plane f1 = denoise_detail::regress(c[1], c[0], var, F, rp, opt.threads);

@@ -37,6 +37,8 @@ struct DenoiseOptions {
     float albedo_eps = 0.01f;  // demodulation: colour / (albedo + eps)
     bool demodulate = true;
     bool regression = true;    // false: NL-means weighted mean instead of the first-order fit
+    bool feature_weights = true;  // multiply a normal/depth/albedo kernel into the NL-means weights
+    float sigma_normal = 0.25f, sigma_depth = 0.05f, sigma_albedo = 0.1f;  // its widths (depth: relative)
     bool albedo_feature = false;  // also regress on albedo (off: demodulation already divides it out)
     int threads = 0;           // 0 = all
 };

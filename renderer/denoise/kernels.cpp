@@ -17,6 +17,7 @@ namespace md3r::denoise_detail {
 namespace {
 
 int clampi(int v, int lo, int hi) { return v < lo ? lo : (v > hi ? hi : v); }
+inline float sq(float v) { return v * v; }
 
 // exp(-x) for x in [0, 10] to ~1e-4 relative: 2^(-x log2 e) as an exponent-bit shift times a
 // degree-4 polynomial of the fraction (the NL-means weights need no more; std::exp is ~5x slower).
@@ -278,7 +279,9 @@ void solve_fit(FitAccum& a, int n, float* out) {
 Plane regress(const Plane& y, const Plane& guide, const Plane& var, const Plane& F, const RegressionParams& p,
               int threads) {
     Plane out(y.w, y.h, y.c);
-    const int D = p.first_order ? std::min(F.c, kMaxFeatures) : 0, n = D + 1;
+    const int D = p.first_order ? std::min({F.c, p.regressors, kMaxFeatures}) : 0, n = D + 1;
+    const float in2 = 0.5f / (p.sigma_normal * p.sigma_normal), iz2 = 0.5f / (p.sigma_depth * p.sigma_depth),
+                ia2 = 0.5f / (p.sigma_albedo * p.sigma_albedo);
     parallel_blocks(y.h, threads, [&](int y0, int y1) {
         std::vector<FitAccum> acc(static_cast<size_t>(y1 - y0) * y.w);
         for (int yy = y0; yy < y1; ++yy)
@@ -286,6 +289,14 @@ Plane regress(const Plane& y, const Plane& guide, const Plane& var, const Plane&
         for_weights(guide, var, p.r, p.f, p.k, y0, y1, [&](int x, int yy, int qx, int qy, float w) {
             FitAccum& a = acc[static_cast<size_t>(yy - y0) * y.w + x];
             const float *fp = F.at(x, yy), *fq = F.at(qx, qy), *yq = y.at(qx, qy);
+            if (p.feature_weights && F.c >= 7) {
+                const float dn = sq(fp[0] - fq[0]) + sq(fp[1] - fq[1]) + sq(fp[2] - fq[2]);
+                const float dz = sq((fp[3] - fq[3]) / std::max({fp[3], fq[3], 1e-4f}));
+                const float da = sq(fp[4] - fq[4]) + sq(fp[5] - fq[5]) + sq(fp[6] - fq[6]);
+                const float e = dn * in2 + dz * iz2 + da * ia2;
+                if (e > 9.2f) return;
+                w *= exp_neg(e);
+            }
             std::array<double, kMaxDim> xq;
             xq[0] = 1.0;
             for (int j = 0; j < D; ++j) xq[j + 1] = (fq[j] - fp[j]) * a.scale[j];

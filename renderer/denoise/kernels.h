@@ -42,9 +42,14 @@ struct RegressionParams {
     int r = 6, f = 1;
     float k = 0.45f;
     bool first_order = true;  // false: weighted mean (zeroth order)
+    int regressors = 4;       // the first `regressors` feature channels enter the fit
+    // Feature kernel multiplied into the NL-means weight (features laid out normal xyz, depth,
+    // albedo rgb): exp(-|dn|^2 / 2 sn^2 - rel_dz^2 / 2 sz^2 - |da|^2 / 2 sa^2), rel_dz = |dz| / max(z).
+    float sigma_normal = 0.25f, sigma_depth = 0.05f, sigma_albedo = 0.1f;
+    bool feature_weights = true;
 };
 
-// Per pixel: weights from (guide, var) over the window; fits y ~ beta0 + beta . (F_q - F_p) by
+// Per pixel: weights from (guide, var) over the window times the feature kernel; fits y ~ beta0 + beta . (F_q - F_p) by
 // weighted least squares (features scaled to the window's range, small ridge) and returns beta0.
 // Falls back to the weighted mean when the normal equations are not positive definite.
 Plane regress(const Plane& y, const Plane& guide, const Plane& var, const Plane& features,

@@ -1,7 +1,7 @@
 // tests/bench/bench_denoise.cpp — the denoiser's measurements (docs/decisions/denoiser.md,
 // docs/performance.md): re-denoises frames rendered with --denoise under the given options and
 // prints, per frame, RMSE against a reference of the noisy beauty (noisy.R/G/B) and of the
-// denoised one over the whole image, the character (id.part > 0) and the rest, the denoiser's
+// denoised one over the whole image, the characters (0 < id.object <= 1000) and the rest, the denoiser's
 // wall and CPU seconds; with several frames also the frame-to-frame flicker (RMS of consecutive
 // differences) of both over the non-character pixels.
 //   bench_denoise REF.exr FRAME.exr... [--radius R] [--patch F] [--k K] [--albedo-feature]
@@ -69,6 +69,10 @@ int main(int argc, char** argv) {
         else if (a == "--albedo-feature") opt.albedo_feature = true;
         else if (a == "--no-regression") opt.regression = false;
         else if (a == "--no-demod") opt.demodulate = false;
+        else if (a == "--no-feature-weights") opt.feature_weights = false;
+        else if (a == "--sn") opt.sigma_normal = std::stof(next());
+        else if (a == "--sz") opt.sigma_depth = std::stof(next());
+        else if (a == "--sa") opt.sigma_albedo = std::stof(next());
         else if (a == "--threads") opt.threads = std::stoi(next());
         else files.push_back(a);
     }
@@ -77,9 +81,9 @@ int main(int argc, char** argv) {
         return 2;
     }
     const FrameImage ref = load(files[0]);
-    const OutputChannel* part = ref.find("id.part");
+    const OutputChannel* part = ref.find("id.object");  // characters: 1..1000, static scene (ground, props) above
     std::vector<bool> character(static_cast<size_t>(ref.width) * ref.height, false);
-    for (size_t i = 0; part && i < character.size(); ++i) character[i] = part->data[i] > 0.0f;
+    for (size_t i = 0; part && i < character.size(); ++i) character[i] = part->data[i] > 0.5f && part->data[i] < 1000.5f;
     std::vector<FrameImage> frames;
     std::printf("frame  raw(all char rest)  denoised(all char rest)  ratio(all char rest)  wall_s cpu_s\n");
     for (size_t f = 1; f < files.size(); ++f) {
