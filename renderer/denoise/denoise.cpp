@@ -48,6 +48,8 @@ Expected<void> check_input(const DenoiseInput& in, const std::string& src) {
     return {};
 }
 
+float sq(float v) { return v * v; }
+
 Plane plane_of(const std::vector<float>& v, int w, int h, int c) {
     Plane p(w, h, c);
     p.v = v;
@@ -89,6 +91,43 @@ Plane divisor_of(const Plane& albedo, const DenoiseOptions& o) {
     return d;
 }
 
+// Per pixel, the weight of the filtered result against the noisy one, from the two halves: each half
+// filtered (F_k) is compared with the other, independent half (C_1-k), whose noise adds its own
+// variance: E[(F_0 - C_1)^2] ~ MSE(F_0) + var(C_1). So over a (2s+1)^2 box, MSE(filtered) ~
+// mean((F_0 - C_1)^2 + (F_1 - C_0)^2) / 2 - mean((C_0 - C_1)^2) / 2, and MSE(noisy mean) ~
+// mean((C_0 - C_1)^2) / 4. The blend weights each by the other's error (inverse-error weighting),
+// so where the filter blurs detail that is not noise (emission, features the AOVs lack) the noisy
+// value comes back. Returns t per pixel: output = t * filtered + (1 - t) * noisy.
+std::vector<float> blend_weights(const DenoiseInput& in, const Plane& F0, const Plane& F1, int s, int threads) {
+    const int w = in.width, h = in.height;
+    std::vector<float> ed(static_cast<size_t>(w) * h), er(ed.size()), t(ed.size());
+    for (size_t i = 0; i < ed.size(); ++i) {
+        float a = 0.0f, b = 0.0f;
+        for (int c = 0; c < 3; ++c) {
+            const size_t j = i * 3 + c;
+            const float c0 = in.color[0][j], c1 = in.color[1][j];
+            a += 0.5f * (sq(F0.v[j] - c1) + sq(F1.v[j] - c0));
+            b += sq(c0 - c1);
+        }
+        ed[i] = a;
+        er[i] = b;
+    }
+    denoise_detail::parallel_rows(h, threads, [&](int y) {
+        for (int x = 0; x < w; ++x) {
+            double a = 0.0, b = 0.0;
+            int n = 0;
+            for (int qy = std::max(0, y - s); qy <= std::min(h - 1, y + s); ++qy)
+                for (int qx = std::max(0, x - s); qx <= std::min(w - 1, x + s); ++qx, ++n) {
+                    a += ed[static_cast<size_t>(qy) * w + qx];
+                    b += er[static_cast<size_t>(qy) * w + qx];
+                }
+            const double mse_f = std::max(0.0, (a - 0.5 * b) / n), mse_r = 0.25 * b / n;
+            t[static_cast<size_t>(y) * w + x] = mse_f + mse_r > 0.0 ? static_cast<float>(mse_r / (mse_f + mse_r)) : 1.0f;
+        }
+    });
+    return t;
+}
+
 }  // namespace
 
 Expected<DenoiseOutput> denoise(const DenoiseInput& in, const DenoiseOptions& opt, const std::string& source) {
@@ -117,6 +156,10 @@ Expected<DenoiseOutput> denoise(const DenoiseInput& in, const DenoiseOptions& op
     // Cross filtering: each half is fitted with weights from the other half's noise.
     const Plane f0 = denoise_detail::regress(c[0], c[1], var, F, rp, opt.threads);
     const Plane f1 = denoise_detail::regress(c[1], c[0], var, F, rp, opt.threads);
+    Plane F0 = f0, F1 = f1;  // remodulated
+    for (size_t i = 0; i < n * 3; ++i) F0.v[i] *= div.v[i], F1.v[i] *= div.v[i];
+    const std::vector<float> t =
+        opt.blend ? blend_weights(in, F0, F1, opt.blend_radius, opt.threads) : std::vector<float>(n, 1.0f);
     DenoiseOutput out;
     out.width = w;
     out.height = h;
@@ -127,7 +170,7 @@ Expected<DenoiseOutput> denoise(const DenoiseInput& in, const DenoiseOptions& op
         for (int ch = 0; ch < 3; ++ch) {
             const size_t j = i * 3 + ch;
             const float noisy = in.beauty.empty() ? 0.5f * (in.color[0][j] + in.color[1][j]) : in.beauty[j];
-            const float d = 0.5f * (f0.v[j] + f1.v[j]) * div.v[j];
+            const float d = t[i] * 0.5f * (F0.v[j] + F1.v[j]) + (1.0f - t[i]) * noisy;
             out.color[j] = exact ? noisy : (std::isfinite(d) ? std::max(d, 0.0f) : noisy);
         }
     }

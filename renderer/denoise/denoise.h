@@ -29,7 +29,7 @@ struct DenoiseInput {
 };
 
 struct DenoiseOptions {
-    int radius = 6;            // regression window: (2r+1)^2 pixels
+    int radius = 4;            // regression window: (2r+1)^2 pixels (measured: 3-4 best on bench-still)
     int patch = 1;             // NL-means patch: (2f+1)^2 pixels
     float k = 0.45f;           // NL-means bandwidth on colour (relative to the noise)
     int feature_radius = 3;    // feature prefilter window
@@ -40,6 +40,8 @@ struct DenoiseOptions {
     bool feature_weights = true;  // multiply a normal/depth/albedo kernel into the NL-means weights
     float sigma_normal = 0.25f, sigma_depth = 0.05f, sigma_albedo = 0.1f;  // its widths (depth: relative)
     bool albedo_feature = false;  // also regress on albedo (off: demodulation already divides it out)
+    bool blend = true;         // blend with the noisy beauty by the errors estimated from the halves
+    int blend_radius = 3;      // box of that estimate: (2s+1)^2
     int threads = 0;           // 0 = all
 };
 

@@ -39,7 +39,7 @@ float patch_weight(const Plane& guide, const Plane& var, int px, int py, int qx,
 Plane nlmeans(const Plane& data, const Plane& guide, const Plane& var, int r, int f, float k, int threads);
 
 struct RegressionParams {
-    int r = 6, f = 1;
+    int r = 4, f = 1;
     float k = 0.45f;
     bool first_order = true;  // false: weighted mean (zeroth order)
     int regressors = 4;       // the first `regressors` feature channels enter the fit

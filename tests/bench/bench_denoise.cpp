@@ -70,6 +70,8 @@ int main(int argc, char** argv) {
         else if (a == "--no-regression") opt.regression = false;
         else if (a == "--no-demod") opt.demodulate = false;
         else if (a == "--no-feature-weights") opt.feature_weights = false;
+        else if (a == "--no-blend") opt.blend = false;
+        else if (a == "--blend-radius") opt.blend_radius = std::stoi(next());
         else if (a == "--sn") opt.sigma_normal = std::stof(next());
         else if (a == "--sz") opt.sigma_depth = std::stof(next());
         else if (a == "--sa") opt.sigma_albedo = std::stof(next());

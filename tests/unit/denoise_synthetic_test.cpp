@@ -87,11 +87,12 @@ TEST(Denoise, FlatFieldNoiseFallsByFactor) {
     auto out = denoise(s.in);
     ASSERT_TRUE(out) << out.error().str();
     const double raw = rmse(raw_of(s.in), s.truth, 64), den = rmse(out->color, s.truth, 64);
-    // Raw: 0.1 / sqrt(2) = 0.071. A 13x13 window of equal weights averages ~169 pixels (up to 13x
-    // less noise; fewer at the borders, where the window is cut); demand 5x.
+    // Raw: 0.1 / sqrt(2) = 0.071. A 9x9 window of equal weights averages 81 pixels (up to 9x less
+    // noise; fewer at the borders, where the window is cut, and the error blend gives some noise
+    // back); measured 5.0x, demand 4x.
     std::cout << "[ measured ] flat field RMSE raw " << raw << " denoised " << den << " (" << raw / den << "x)\n";
     EXPECT_NEAR(raw, 0.0707, 0.005);
-    EXPECT_LT(den, raw / 5.0) << "raw " << raw << " denoised " << den;
+    EXPECT_LT(den, raw / 4.0) << "raw " << raw << " denoised " << den;
 }
 
 TEST(Denoise, StepEdgeSurvives) {
@@ -101,7 +102,7 @@ TEST(Denoise, StepEdgeSurvives) {
     const double raw_edge = rmse(raw_of(s.in), s.truth, 64, 30, 34);
     const double den_edge = rmse(out->color, s.truth, 64, 30, 34);
     // The 0.6 step is 17 raw sigmas: NL-means weights across it vanish, so the two columns each side
-    // keep (at least) the raw noise level and gain no blur bias (a blurred edge errs by ~0.3).
+    // lose noise without blur bias (a blurred edge errs by ~0.3); measured 2.5x less error there.
     std::cout << "[ measured ] step edge RMSE near the edge raw " << raw_edge << " denoised " << den_edge << "\n";
     EXPECT_LT(den_edge, raw_edge / 2.0) << "raw " << raw_edge << " denoised " << den_edge;
     EXPECT_LT(rmse(out->color, s.truth, 64, 8, 24), rmse(raw_of(s.in), s.truth, 64, 8, 24) / 4.0);
@@ -115,7 +116,7 @@ TEST(Denoise, TexturedRampKeepsTexture) {
     auto out = denoise(s.in);
     ASSERT_TRUE(out) << out.error().str();
     const double raw = rmse(raw_of(s.in), s.truth, 64), den = rmse(out->color, s.truth, 64);
-    // Lost texture would leave an error of ~0.25 (half the checker contrast at mid ramp).
+    // Lost texture would leave an error of ~0.25 (half the checker contrast at mid ramp); measured 3.5x.
     EXPECT_LT(den, raw / 3.0) << "raw " << raw << " denoised " << den;
     DenoiseOptions no_demod;
     no_demod.demodulate = false;
