@@ -102,27 +102,6 @@ Plane half_variance(const Plane& a, const Plane& b, int threads, float scale) {
     return out;
 }
 
-float patch_weight(const Plane& guide, const Plane& var, int px, int py, int qx, int qy, int f, float k) {
-    const float k2 = k * k;
-    float sum = 0.0f;
-    int n = 0;
-    for (int dy = -f; dy <= f; ++dy)
-        for (int dx = -f; dx <= f; ++dx) {
-            const int ax = clampi(px + dx, 0, guide.w - 1), ay = clampi(py + dy, 0, guide.h - 1);
-            const int bx = clampi(qx + dx, 0, guide.w - 1), by = clampi(qy + dy, 0, guide.h - 1);
-            const float* up = guide.at(ax, ay);
-            const float* uq = guide.at(bx, by);
-            const float* vp = var.at(ax, ay);
-            const float* vq = var.at(bx, by);
-            for (int c = 0; c < guide.c; ++c) {
-                const float d = up[c] - uq[c];
-                sum += (d * d - (vp[c] + std::min(vp[c], vq[c]))) / (1e-10f + k2 * (vp[c] + vq[c]));
-                ++n;
-            }
-        }
-    return std::exp(-std::max(0.0f, sum / static_cast<float>(n)));
-}
-
 namespace {
 
 constexpr int kBlockRows = 4;  // rows per parallel task of the windowed filters
@@ -167,9 +146,9 @@ void patch_terms(const Plane& guide, const Plane& var, int ay, int by, int dx, i
 }
 
 // Calls visit(x, y, qx, qy, w) for every pixel (x, y) of rows [y0, y1) and every neighbour q in
-// the image within its (2r+1)^2 window, with w = patch_weight(guide, var, x, y, qx, qy, f, k) >= 1e-4,
+// the image within its (2r+1)^2 window, with its NL-means weight w >= 1e-4 (kernels.h),
 // offsets in a fixed order. The patch distance is computed once per (pixel, offset) and box-summed
-// over the patch, clamped at the borders exactly as patch_weight clamps.
+// over the patch, with patch positions clamped into the image.
 template <class Visit>
 void for_weights(const Plane& guide, const Plane& var, int r, int f, float k, int y0, int y1, Visit&& visit) {
     const int W = guide.w, H = guide.h, C = guide.c;

@@ -1,6 +1,6 @@
 // renderer/denoise/kernels.h — the denoiser's building blocks on interleaved float planes: the
-// row-parallel loop, half-buffer variance, the NL-means patch weight, the NL-means filter (feature
-// prefilter) and the per-pixel weighted first-order regression. Internal to renderer/denoise.
+// row-parallel loop, half-buffer variance, the NL-means filter (feature prefilter) and the per-pixel
+// weighted first-order regression. Internal to renderer/denoise.
 #pragma once
 
 #include <functional>
@@ -30,10 +30,11 @@ Plane mean_of(const Plane& a, const Plane& b);
 // scale multiplies the result (0.5 gives the variance of the mean of both halves).
 Plane half_variance(const Plane& a, const Plane& b, int threads, float scale = 1.0f);
 
-// NL-means weight of neighbour q for centre p on `guide` with per-pixel variance `var` (Rousselle
-// et al. 2012): mean over the (2f+1)^2 patch and channels of
-// ((u_p - u_q)^2 - (var_p + min(var_p, var_q))) / (1e-10 + k^2 (var_p + var_q)), w = exp(-max(0, d)).
-float patch_weight(const Plane& guide, const Plane& var, int px, int py, int qx, int qy, int f, float k);
+// NL-means weights (Rousselle et al. 2012), used by nlmeans and regress: the weight of neighbour q for
+// centre p on `guide` with per-pixel variance `var` is exp(-max(0, d)), d the mean over the
+// (2f+1)^2 patch (clamped at the borders) and the channels of
+// ((u_p - u_q)^2 - (var_p + min(var_p, var_q))) / (1e-10 + k^2 (var_p + var_q)); weights below 1e-4
+// are dropped.
 
 // NL-means filter of `data` with weights from (guide, var) over a (2r+1)^2 window.
 Plane nlmeans(const Plane& data, const Plane& guide, const Plane& var, int r, int f, float k, int threads);
