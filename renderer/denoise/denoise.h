@@ -1,13 +1,15 @@
 // renderer/denoise/denoise.h — the feature-guided Monte Carlo denoiser on plain float buffers: the
 // inputs (two half-buffers of beauty and features), the options and the one entry point.
 //
-// Method (docs/decisions/denoiser.md): colour is demodulated by the prefiltered albedo; each half of
-// the beauty is filtered by a per-pixel weighted first-order regression of colour on the features
-// (normal and depth; optionally albedo) over a square window, with NL-means weights computed on the *other* half
-// (cross filtering, so weights and data have independent noise); the two filtered halves are
-// averaged and remodulated. Features are first NL-means prefiltered with variances from their own
-// two halves. Every output pixel is computed independently from the inputs (tbb::parallel_for over
-// rows, no reductions across pixels), so the result is bit-identical for any thread count.
+// Method (docs/denoiser.md, docs/decisions/denoiser.md): colour is demodulated by the prefiltered
+// albedo; each half of the beauty is filtered by a per-pixel weighted first-order regression of
+// colour on the features (normal and depth; optionally albedo) over a square window, with NL-means
+// weights computed on the *other* half (cross filtering, so weights and data have independent
+// noise) times a feature kernel; the two filtered halves are averaged, remodulated and blended with
+// the noisy beauty by errors cross-validated between the halves. Features are first NL-means
+// prefiltered with variances from their own two halves. Every output pixel is computed
+// independently from the inputs (tbb::parallel_for over row blocks, no reductions across pixels),
+// so the result is bit-identical for any thread count.
 #pragma once
 
 #include <string>
