@@ -11,6 +11,7 @@
 #include "loaders/q3/player_files.h"
 #include "loaders/q3/player_model.h"
 #include "loaders/scene/suggest.h"
+#include "renderer/denoise/frame_denoise.h"
 #include "renderer/light/area_lights.h"
 #include "renderer/light/environment.h"
 #include "renderer/light/sun.h"
@@ -418,6 +419,7 @@ std::unique_ptr<Shot> build_shot(const SceneDesc& desc, std::vector<Error>& erro
     s.noise_threshold = desc.render.noise_threshold;
     s.min_spp = desc.render.min_spp;
     s.cryptomatte_levels = desc.render.cryptomatte ? desc.render.cryptomatte_levels : 0;
+    s.half_buffers = desc.render.denoise;
     if (!errors.empty()) return shot;
     BvhPolicy policy = desc.render.bvh_update == SceneBvhUpdate::Refit     ? BvhPolicy::Refit
                        : desc.render.bvh_update == SceneBvhUpdate::Rebuild ? BvhPolicy::Rebuild
@@ -448,13 +450,20 @@ Expected<FrameImage> render_shot_frame(Shot& shot, int frame, RenderProgress* pr
     img->frames_per_second = shot.desc.frames.fps;
     if (s.cryptomatte_levels > 0) shot.state->mattes().add_metadata(*img, scene.crypto_layers);
     add_frame_metadata(shot, mid, scene.camera, *img);
-    select_aovs(shot.desc.output, *img);
+    if (shot.desc.render.denoise) {
+        DenoiseOptions opt;
+        opt.threads = s.threads;
+        if (auto r = denoise_frame(*img, opt, "frame " + std::to_string(frame)); !r) return fail(r.error());
+    }
+    select_aovs(shot.desc.output, *img, shot.desc.render.denoise);
     return img;
 }
 
-void select_aovs(const SceneOutput& out, FrameImage& image) {
+void select_aovs(const SceneOutput& out, FrameImage& image, bool denoised) {
     auto wanted = [&](const std::string& name) {
         if (name == "R" || name == "G" || name == "B" || name == "A") return true;
+        // A denoised frame keeps the features the denoiser used, so `md3render denoise` can redo it.
+        if (denoised && (name.rfind("albedo.", 0) == 0 || name.rfind("N.", 0) == 0 || name == "Z")) return true;
         auto has = [&](SceneAov a) { return std::find(out.aovs.begin(), out.aovs.end(), a) != out.aovs.end(); };
         if (name.rfind("albedo.", 0) == 0) return has(SceneAov::Albedo);
         if (name.rfind("N.", 0) == 0) return has(SceneAov::Normal);

@@ -136,7 +136,7 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
     ctx.diff_scale = std::max(0.125f, 1.0f / std::sqrt(static_cast<float>(settings.spp)));
 
     const FilterSampler filter(PixelFilter{settings.filter, settings.filter_radius});  // importance-sampled offsets
-    Film film(settings.width, settings.height);
+    Film film(settings.width, settings.height, settings.half_buffers);
     MatteFilm mattes(settings.width, settings.height, settings.cryptomatte_levels);
     LightGroupFilm groups(settings.width, settings.height, static_cast<int>(local.light_groups.size()));
     const std::vector<Tile> tiles = make_tiles(settings.width, settings.height, settings.tile_size);
@@ -184,7 +184,7 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
                         fs.radiance = vec3(0.0f);
                         fs.groups.fill(vec3(0.0f));
                     }
-                    film.add(x, y, fs, off, w);
+                    film.add(x, y, fs, off, w, s);
                     if (groups.enabled() && !fs.catcher) groups.add(x, y, fs.groups, w);
                     if (mattes.enabled()) pixel_mattes.add(fs.crypto, fs.hit, w);
                     ++c.traced;
@@ -223,6 +223,7 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
     FrameImage img = film.resolve(settings.adaptive);
     mattes.append_channels(img, local.crypto_layers);
     if (groups.enabled()) groups.append_channels(img, local.light_groups, pixel_weights(film));
+    film.append_half_channels(img);
     img.world_to_camera = local.camera.world_to_camera(0.5f);
     img.world_to_ndc = local.camera.world_to_ndc(0.5f);
     img.frame = settings.frame;
