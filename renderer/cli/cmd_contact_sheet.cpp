@@ -1,9 +1,9 @@
 // renderer/cli/cmd_contact_sheet.cpp — `md3render contact-sheet 'out/shot.####.exr' [--frames 1-48]
 // [--backdrop grey|black|checker|#rrggbb] [--view standard|filmic] --out sheet.png`: one PNG grid of
 // the frames' thumbnails, labelled (missing frames become red tiles).
-#include <cmath>
 #include <iostream>
 
+#include "loaders/image/image_reader.h"
 #include "renderer/cli/command_registry.h"
 #include "renderer/farm/farm_paths.h"
 #include "renderer/farm/frame_pattern.h"
@@ -26,8 +26,7 @@ bool parse_backdrop(const std::string& s, ContactSheetOptions& o) {
     if (s == "checker") { o.checker = true; return true; }
     if (s.size() != 7 || s[0] != '#' || s.find_first_not_of("0123456789abcdefABCDEF", 1) != std::string::npos) return false;
     for (int c = 0; c < 3; ++c) {
-        const float v = static_cast<float>(std::stoi(s.substr(1 + 2 * c, 2), nullptr, 16)) / 255.0f;
-        o.backdrop[c] = v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);  // sRGB → linear
+        o.backdrop[c] = srgb_to_linear(static_cast<float>(std::stoi(s.substr(1 + 2 * c, 2), nullptr, 16)) / 255.0f);
     }
     return true;
 }

@@ -35,13 +35,22 @@ struct Rgb8 {
     std::vector<uint8_t> px;  // 3 per pixel
 };
 
-// The backdrop of source pixel (x, y), display-encoded: checker squares are `square` pixels.
-vec3 backdrop_encoded(const ContactSheetOptions& o, int x, int y, int square) {
-    vec3 lin = o.backdrop;
-    if (o.checker) lin = vec3(((x / square + y / square) & 1) ? kCheckerLight : kCheckerDark);
+vec3 encode_standard(const vec3& lin) {
     return vec3(view_encode(lin.r, ViewTransform::Standard), view_encode(lin.g, ViewTransform::Standard),
                 view_encode(lin.b, ViewTransform::Standard));
 }
+
+// The backdrop display-encoded once per frame; at(x, y) picks the colour of source pixel (x, y)
+// (checker squares are `square` pixels).
+struct EncodedBackdrop {
+    vec3 first, second;  // the colour twice, or the checker's dark and light squares
+    int square = 1;
+    EncodedBackdrop(const ContactSheetOptions& o, int sq)
+        : first(encode_standard(o.checker ? vec3(kCheckerDark) : o.backdrop)),
+          second(o.checker ? encode_standard(vec3(kCheckerLight)) : first),
+          square(sq) {}
+    const vec3& at(int x, int y) const { return ((x / square + y / square) & 1) ? second : first; }
+};
 
 // Checker squares of about 8 thumbnail pixels, in source pixels.
 int checker_square(int src_w, int thumb_w) { return std::max(1, src_w * 8 / std::max(thumb_w, 1)); }
@@ -76,11 +85,10 @@ std::optional<Rgb8> load_rgb8(const fs::path& p, const ContactSheetOptions& shee
     auto rgba = read_image_file(p, o);
     if (!rgba) return std::nullopt;
     Rgb8 img{rgba->width, rgba->height, std::vector<uint8_t>(static_cast<size_t>(rgba->width) * rgba->height * 3)};
-    const int square = checker_square(rgba->width, sheet.thumb_width);
+    const EncodedBackdrop backdrop(sheet, checker_square(rgba->width, sheet.thumb_width));
     for (size_t i = 0, n = static_cast<size_t>(rgba->width) * rgba->height; i < n; ++i) {
         const float a = std::clamp(rgba->pixels[4 * i + 3], 0.0f, 1.0f);
-        const vec3 bg = a < 1.0f ? backdrop_encoded(sheet, static_cast<int>(i % rgba->width),
-                                                    static_cast<int>(i / rgba->width), square)
+        const vec3 bg = a < 1.0f ? backdrop.at(static_cast<int>(i % rgba->width), static_cast<int>(i / rgba->width))
                                  : vec3(0.0f);
         for (int c = 0; c < 3; ++c) {
             const float v = std::clamp(rgba->pixels[4 * i + c], 0.0f, 1.0f) * a + bg[c] * (1.0f - a);
