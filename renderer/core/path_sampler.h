@@ -131,7 +131,8 @@ public:
 
     // `seeds` belongs to pixel (x, y) and outlives the sampler.
     PathSampler(SamplerKind kind, const PixelSeeds& seeds, uint64_t seed, int frame, int x, int y, int sample)
-        : kind_(kind), seeds_(&seeds), rev_index_(sobol_detail::reverse_bits(static_cast<uint32_t>(sample))) {
+        : kind_(kind), seeds_(&seeds), index_(static_cast<uint32_t>(sample)),
+          rev_index_(sobol_detail::reverse_bits(static_cast<uint32_t>(sample))) {
         if (kind_ == SamplerKind::Independent) rng_ = SampleRng(seed, frame, x, y, sample);
     }
 
@@ -145,13 +146,37 @@ public:
         const uint32_t i = shuffled_index(dim >> 1);
         return {coordinate(i, dim), coordinate(i, dim + 1)};
     }
+    // Sample j of m taken within this camera sample from the even dimension pair `dim`: Sobol
+    // index s m + j, so a pixel's N camera samples draw N m points of one (0,2)-sequence (and each
+    // camera sample's own m points are an aligned block of it: stratified among themselves when m
+    // is a power of two). With m = 1 this is uniform2(dim). Used for several light samples at one
+    // vertex (docs/sampling.md); `dim` must be even.
+    vec2 uniform2_split(uint32_t dim, uint32_t j, uint32_t m) const {
+        if (kind_ == SamplerKind::Independent) return rng_.uniform2(split_dim(dim, j));
+        const uint32_t i = split_index(dim >> 1, j, m);
+        return {coordinate(i, dim), coordinate(i, dim + 1)};
+    }
+    // The first coordinate of uniform2_split(dim, j, m).
+    float uniform_split(uint32_t dim, uint32_t j, uint32_t m) const {
+        if (kind_ == SamplerKind::Independent) return rng_.uniform(split_dim(dim, j));
+        return coordinate(split_index(dim >> 1, j, m), dim);
+    }
     SamplerKind kind() const { return kind_; }
 
 private:
     SamplerKind kind_;
     SampleRng rng_;
     const PixelSeeds* seeds_;
+    uint32_t index_;      // the sample index
     uint32_t rev_index_;  // the sample index, bit-reversed
+
+    // Independent numbers of split sample j > 0 live above every integrator dimension (< 2^31).
+    static uint32_t split_dim(uint32_t dim, uint32_t j) { return j == 0 ? dim : dim ^ (0x80000000u | (j << 20)); }
+    uint32_t split_index(uint32_t pair, uint32_t j, uint32_t m) const {
+        using namespace sobol_detail;
+        const uint32_t rev = m == 1 ? rev_index_ : reverse_bits(index_ * m + j);
+        return reverse_bits(lower_bits_permutation(rev, seeds_->pair_seed(pair)));
+    }
 
     // Shuffle: bit k of the index flips by a function of its bits above k, so the first 2^m
     // samples are one aligned block of 2^m Sobol points (a (0,m,2)-net), in a random order. This

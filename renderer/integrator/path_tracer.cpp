@@ -23,11 +23,10 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 // direction, 6: BSDF lobe, 7: Russian roulette}. 2D decisions sit on even dimensions, which the
 // Sobol sampler stratifies jointly (renderer/core/path_sampler.h).
 uint32_t dim_base(int depth) { return 8u + 16u * static_cast<uint32_t>(depth); }
-// Per-light NEE samples (when every light is sampled) get their own range: 2 dims per light and
-// light sample j (light + 4 j < 32).
+// Per-light NEE samples (when every light is sampled) get their own range: 2 dims per light. The
+// m light samples of a vertex are split samples of these dimensions (PathSampler::uniform2_split:
+// sample index s m + j), as are a picking vertex's pick (+0) and position (+2, +3).
 uint32_t dim_light(int depth, int light) { return 0x20000000u + 64u * static_cast<uint32_t>(depth) + 2u * static_cast<uint32_t>(light); }
-// Light samples j >= 1 of a vertex that picks one light: pick (+0) and position (+2, +3).
-uint32_t dim_pick(int depth, int j) { return 0x30000000u + 64u * static_cast<uint32_t>(depth) + 4u * static_cast<uint32_t>(j); }
 constexpr int kMaxLightSamples = 8;
 // Stochastic pass-through decisions get their own dimension range.
 uint32_t dim_pass(int depth, int pass) { return 0x40000000u + 256u * static_cast<uint32_t>(depth) + static_cast<uint32_t>(pass); }
@@ -165,19 +164,21 @@ struct DirectSample {
     float T = 0.0f;
 };
 
-// Light sample j of the vertex (its own dimensions).
+// Light sample j of the m taken for light k (or of the m picks) at the vertex: split samples of
+// the vertex's light dimensions, so the pixel's light samples stratify together.
 DirectSample sample_direct(const TraceContext& ctx, const LightSelector& selector, const SurfaceHit& sh, int depth,
-                           int k, int j, const PathSampler& rng, float time, uint64_t& rays, bool delta_only = false) {
+                           int k, int j, int m, const PathSampler& rng, float time, uint64_t& rays,
+                           bool delta_only = false) {
     DirectSample d;
     const LightList& lights = ctx.scene->lights;
-    const uint32_t db = j == 0 ? dim_base(depth) : dim_pick(depth, j);
+    const uint32_t db = dim_base(depth), ju = static_cast<uint32_t>(j), mu = static_cast<uint32_t>(m);
     d.prob = 1.0f;
-    const int li = selector.sample_all() ? k : selector.pick(rng.uniform(db), d.prob);
+    const int li = selector.sample_all() ? k : selector.pick(rng.uniform_split(db, ju, mu), d.prob);
     if (li < 0) return d;
     d.light = lights[li].get();
     if (delta_only && !d.light->delta()) return d;
-    const uint32_t dl = selector.sample_all() ? dim_light(depth, k + LightSelector::kSampleAllMax * j) : db + 2;
-    d.ls = d.light->sample_at(sh.p, sh.n, rng.uniform2(dl));
+    const uint32_t dl = selector.sample_all() ? dim_light(depth, k) : db + 2;
+    d.ls = d.light->sample_at(sh.p, sh.n, rng.uniform2_split(dl, ju, mu));
     if (!(d.ls.pdf > 0.0f) || glm::dot(d.ls.wi, sh.ng) <= 0.0f) return d;
     // A light with visibility.shadow off shines through everything: no shadow ray.
     d.T = d.light->visibility.shadow ? transmittance(ctx, offset_ray_origin(sh.p, sh.ng), d.ls.wi, d.ls.dist, time, rays)
@@ -220,7 +221,7 @@ void shade_catcher(const TraceContext& ctx, const LightSelector& selector, const
     out.catcher = true;
     const int n = nee_count(selector, ctx.scene->lights);
     for (int k = 0; k < n; ++k) {
-        const DirectSample d = sample_direct(ctx, selector, sh, 0, k, 0, rng, time, rays);
+        const DirectSample d = sample_direct(ctx, selector, sh, 0, k, 0, 1, rng, time, rays);
         if (!d.valid) continue;
         const float cosn = glm::dot(d.ls.wi, sh.n);
         if (cosn <= 0.0f) continue;
@@ -270,7 +271,7 @@ vec3 estimate_direct(const TraceContext& ctx, const LightSelector& selector, con
             const bool once = selector.sample_all() && ctx.scene->lights[k]->delta();
             if (j > 0 && once) continue;
             // BSDF-only validation mode: only delta lights are sampled explicitly.
-            const DirectSample d = sample_direct(ctx, selector, sh, depth, k, j, rng, time, rays, mode == Sampling::Bsdf);
+            const DirectSample d = sample_direct(ctx, selector, sh, depth, k, j, m, rng, time, rays, mode == Sampling::Bsdf);
             if (!d.valid || d.T <= 0.0f) continue;
             const vec3 wi = frame.to_local(d.ls.wi);
             const vec3 f = lobes_reaching(bsdf, wo, wi, d.light->visibility) * std::max(0.0f, wi.z);

@@ -1,8 +1,10 @@
 // tests/unit/core_path_sampler_test.cpp — the Sobol path sampler: its per-pixel seed cache and
 // folded reversals give exactly the numbers of the plain Owen-scrambled Sobol definition, and the
-// first 2^m samples of every dimension pair of a pixel form a (0, m, 2)-net.
+// first 2^m samples of every dimension pair of a pixel form a (0, m, 2)-net, also when each camera
+// sample draws several split samples (uniform2_split).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 #include <vector>
 
@@ -78,6 +80,57 @@ TEST(PathSampler, FirstPowerOfTwoSamplesOfEveryPairFormANet) {
             }
         }
     }
+}
+
+// Number of elementary boxes of area 1/n (2^-k wide, 2^-(m-k) high, n = 2^m) holding a point, for
+// the worst k: n when the points form a (0, m, 2)-net.
+int fewest_boxes_hit(const std::vector<vec2>& pts, int m) {
+    int fewest = 1 << m;
+    for (int k = 0; k <= m; ++k) {
+        std::set<int> boxes;
+        for (const vec2& p : pts)
+            boxes.insert(static_cast<int>(p.x * static_cast<float>(1 << k)) * (1 << (m - k)) +
+                         static_cast<int>(p.y * static_cast<float>(1 << (m - k))));
+        fewest = std::min(fewest, static_cast<int>(boxes.size()));
+    }
+    return fewest;
+}
+
+TEST(PathSampler, SplitSamplesOfAPixelFormOneNetAndEachCameraSamplesBlockIsStratified) {
+    const uint64_t key = PathSampler::pixel_key(3, 1, 40, 2);
+    const PixelSeeds seeds(key);
+    const uint32_t dim = PixelSeeds::kLightDims + 6;
+    for (uint32_t split : {2u, 4u, 8u}) {
+        const int log_split = split == 2 ? 1 : split == 4 ? 2 : 3;
+        std::vector<vec2> all;
+        for (int s = 0; s < 32; ++s) {
+            const PathSampler rng(SamplerKind::Sobol, seeds, 3, 1, 40, 2, s);
+            std::vector<vec2> block;
+            for (uint32_t j = 0; j < split; ++j) {
+                const vec2 p = rng.uniform2_split(dim, j, split);
+                EXPECT_EQ(rng.uniform_split(dim, j, split), p.x);
+                block.push_back(p);
+                all.push_back(p);
+            }
+            EXPECT_EQ(fewest_boxes_hit(block, log_split), static_cast<int>(split)) << "sample " << s;
+        }
+        // The 32 camera samples' split samples are the first 32 * split points of one net.
+        EXPECT_EQ(fewest_boxes_hit(all, 5 + log_split), static_cast<int>(all.size())) << "split " << split;
+    }
+    // One split sample is the plain sample.
+    for (int s = 0; s < 8; ++s) {
+        const PathSampler rng(SamplerKind::Sobol, seeds, 3, 1, 40, 2, s);
+        EXPECT_EQ(rng.uniform2_split(dim, 0, 1), rng.uniform2(dim));
+    }
+}
+
+TEST(PathSampler, IndependentSplitSamplesDifferFromEachOther) {
+    const PixelSeeds seeds(PathSampler::pixel_key(3, 1, 40, 2));
+    const PathSampler rng(SamplerKind::Independent, seeds, 3, 1, 40, 2, 5);
+    std::set<float> xs;
+    for (uint32_t j = 0; j < 8; ++j) xs.insert(rng.uniform2_split(PixelSeeds::kLightDims, j, 8).x);
+    EXPECT_EQ(xs.size(), 8u);
+    EXPECT_EQ(rng.uniform2_split(PixelSeeds::kLightDims, 0, 8), rng.uniform2(PixelSeeds::kLightDims));
 }
 
 }  // namespace
