@@ -173,7 +173,7 @@ DirectSample sample_direct(const TraceContext& ctx, const LightSelector& selecto
     const LightList& lights = ctx.scene->lights;
     const uint32_t db = dim_base(depth), ju = static_cast<uint32_t>(j), mu = static_cast<uint32_t>(m);
     d.prob = 1.0f;
-    const int li = selector.sample_all() ? k : selector.pick(rng.uniform_split(db, ju, mu), d.prob);
+    const int li = selector.sample_all() ? k : selector.pick(rng.uniform_split(db, ju, mu), sh.p, sh.n, d.prob);
     if (li < 0) return d;
     d.light = lights[li].get();
     if (delta_only && !d.light->delta()) return d;
@@ -304,7 +304,8 @@ namespace {
 // Weight of light `light` reached along `dir` by the ray of path depth `depth`: 1 for camera rays;
 // else the MIS weight against next-event estimation, times the share of the lobes it reaches.
 vec3 reached_light_weight(const TraceContext& ctx, const LightSelector& selector, const PathState& st, int depth,
-                          const Light& light, const vec3& dir) {
+                          int light_index, const vec3& dir) {
+    const Light& light = *ctx.scene->lights[static_cast<size_t>(light_index)];
     if (depth == 0) return vec3(1.0f);
     if (light.delta() || !light.visibility.shadow) return vec3(0.0f);  // next-event estimation carries them
     float w = 1.0f;
@@ -314,7 +315,8 @@ vec3 reached_light_weight(const TraceContext& ctx, const LightSelector& selector
         case Sampling::Mis:
         default:
             w = power_heuristic(st.prev_pdf, static_cast<float>(light_samples_at(ctx, depth - 1)) *
-                                                 selector.probability(0) * light.pdf_at(st.prev_p, st.prev_n, dir));
+                                                 selector.probability(light_index, st.prev_p, st.prev_n) *
+                                                 light.pdf_at(st.prev_p, st.prev_n, dir));
     }
     const LightVisibility& v = light.visibility;
     if (v.diffuse && v.specular) return vec3(w);
@@ -325,13 +327,15 @@ vec3 reached_light_weight(const TraceContext& ctx, const LightSelector& selector
 // ray goes on through them; camera rays skip lights hidden from the camera).
 void add_area_lights(const TraceContext& ctx, const LightSelector& selector, int depth, const Ray& ray,
                      float t_surface, PathState& st, FilmSample& out) {
-    for (const auto& lp : ctx.scene->lights) {
-        if (lp->infinite() || (depth == 0 && !lp->visibility.camera)) continue;
+    const LightList& lights = ctx.scene->lights;
+    for (int i = 0; i < static_cast<int>(lights.size()); ++i) {
+        const Light& light = *lights[static_cast<size_t>(i)];
+        if (light.infinite() || (depth == 0 && !light.visibility.camera)) continue;
         Ray r = ray;
         r.tmax = std::min(ray.tmax, t_surface);
         float t;
-        if (!lp->intersect(r, t)) continue;
-        st.emit(lp->group, st.beta * lp->radiance(ray.dir) * reached_light_weight(ctx, selector, st, depth, *lp, ray.dir));
+        if (!light.intersect(r, t)) continue;
+        st.emit(light.group, st.beta * light.radiance(ray.dir) * reached_light_weight(ctx, selector, st, depth, i, ray.dir));
         if (depth == 0) out.alpha = 1.0f;
     }
 }
@@ -340,9 +344,12 @@ void add_area_lights(const TraceContext& ctx, const LightSelector& selector, int
 // film; camera rays skip lights hidden from the camera).
 void add_escaped(const TraceContext& ctx, const LightSelector& selector, int depth, const Ray& ray, PathState& st) {
     if (depth == 0 && ctx.transparent_background) return;
-    for (const auto& lp : ctx.scene->lights)
-        if (lp->infinite() && (depth > 0 || lp->visibility.camera))
-            st.emit(lp->group, st.beta * lp->radiance(ray.dir) * reached_light_weight(ctx, selector, st, depth, *lp, ray.dir));
+    const LightList& lights = ctx.scene->lights;
+    for (int i = 0; i < static_cast<int>(lights.size()); ++i) {
+        const Light& light = *lights[static_cast<size_t>(i)];
+        if (light.infinite() && (depth > 0 || light.visibility.camera))
+            st.emit(light.group, st.beta * light.radiance(ray.dir) * reached_light_weight(ctx, selector, st, depth, i, ray.dir));
+    }
 }
 
 // Samples the BSDF for the next segment, updates the throughput (with Russian roulette) and makes
@@ -377,7 +384,7 @@ bool continue_path(const TraceContext& ctx, const SurfaceHit& sh, const Frame& f
 
 FilmSample trace_camera_sample(const TraceContext& ctx, const CameraRay& cr, const PathSampler& rng, uint64_t& rays) {
     const RenderScene& scene = *ctx.scene;
-    const LightSelector selector(scene.lights);
+    const LightSelector selector(scene.lights, ctx.settings->light_selection);
     const float time = cr.ray.time;
     FilmSample out;
     PathState st;

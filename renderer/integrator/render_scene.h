@@ -16,6 +16,7 @@
 #include "renderer/core/path_sampler.h"
 #include "renderer/film/filter.h"
 #include "renderer/light/light.h"
+#include "renderer/light/light_selection.h"
 #include "renderer/material/material.h"
 
 namespace md3r {
@@ -51,6 +52,8 @@ struct RenderSettings {
     // Next-event samples per light at the first surface a camera ray hits (1..8); deeper vertices
     // take one. Combined with the BSDF sample by the multi-sample power heuristic.
     int light_samples = 4;
+    // How next-event estimation picks among more than 4 lights (renderer/light/light_selection.h).
+    LightSelection light_selection = LightSelection::Importance;
     // Cryptomatte ranks kept per layer (docs/aovs.md); 0 = no Cryptomatte channels.
     int cryptomatte_levels = 0;
 };

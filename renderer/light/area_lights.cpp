@@ -108,4 +108,26 @@ vec3 QuadLight::radiance(const vec3& dir) const { return glm::dot(dir, n_) < 0.0
 
 bool QuadLight::intersect(const Ray& ray, float& t) const { return hit(ray.origin, ray.dir, ray.tmin, ray.tmax, t); }
 
+// pi L sin^2(alpha) for the cone of half-angle alpha the sphere subtends, times the receiver's
+// cosine towards its centre widened by sin(alpha) (the cap reaches below the centre's horizon).
+float SphereLight::importance(const vec3& p, const vec3& n) const {
+    const vec3 d = c_ - p;
+    const float dist2 = glm::dot(d, d);
+    if (dist2 <= r_ * r_) return kPi * luminance(L_);
+    const float dist = std::sqrt(dist2), sin_a = r_ / dist;
+    return kPi * luminance(L_) * sin_a * sin_a * std::clamp(glm::dot(n, d) / dist + sin_a, 0.0f, 1.0f);
+}
+
+// L A cos_light / d^2 from the centre (d^2 at least the area, as for a point near the quad), times
+// the receiver's cosine; both cosines widened by the quad's angular size. 0 behind its plane.
+float QuadLight::importance(const vec3& p, const vec3& n) const {
+    if (glm::dot(p - o_, n_) <= 0.0f || !(area_ > 0.0f)) return 0.0f;  // it emits from its front only
+    const vec3 d = o_ + 0.5f * (e1_ + e2_) - p;
+    const float dist2 = std::max(glm::dot(d, d), 1e-12f), dist = std::sqrt(dist2);
+    const float extent = std::min(1.0f, std::sqrt(area_) / dist);
+    const float cos_light = std::clamp(-glm::dot(n_, d) / dist + extent, 0.0f, 1.0f);
+    const float cos_recv = std::clamp(glm::dot(n, d) / dist + extent, 0.0f, 1.0f);
+    return luminance(L_) * area_ * cos_light * cos_recv / std::max(dist2, area_);
+}
+
 }  // namespace md3r

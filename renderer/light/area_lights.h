@@ -20,6 +20,7 @@ public:
     vec3 radiance(const vec3& dir) const override;
     bool intersect(const Ray& ray, float& t) const override;
     bool infinite() const override { return false; }
+    float importance(const vec3& p, const vec3& n) const override;
 
 private:
     vec3 c_;
@@ -35,6 +36,7 @@ public:
     vec3 radiance(const vec3& dir) const override;
     bool intersect(const Ray& ray, float& t) const override;
     bool infinite() const override { return false; }
+    float importance(const vec3& p, const vec3& n) const override;
 
 private:
     vec3 o_, e1_, e2_, n_;

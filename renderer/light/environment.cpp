@@ -32,6 +32,7 @@ float ConstantEnvironment::pdf_at(const vec3&, const vec3& n, const vec3& wi) co
     return cosine_hemisphere_pdf(glm::dot(n, wi));
 }
 vec3 ConstantEnvironment::radiance(const vec3&) const { return radiance_; }
+float ConstantEnvironment::importance(const vec3&, const vec3&) const { return kPi * luminance(radiance_); }
 
 EnvironmentMap::EnvironmentMap(const ImageRGBA& image, float rotation_deg, float intensity)
     : intensity_(intensity) {
@@ -55,11 +56,18 @@ EnvironmentMap::EnvironmentMap(const ImageRGBA& image, float rotation_deg, float
             }
     }
     std::vector<float> f(texels_.size());
+    double lum_sum = 0.0, solid_angle = 0.0;
     for (int y = 0; y < h_; ++y) {
         const float st = std::sin(kPi * (static_cast<float>(y) + 0.5f) / static_cast<float>(h_));
-        for (int x = 0; x < w_; ++x) f[static_cast<size_t>(y) * w_ + x] = luminance(texels_[static_cast<size_t>(y) * w_ + x]) * st;
+        for (int x = 0; x < w_; ++x) {
+            f[static_cast<size_t>(y) * w_ + x] = luminance(texels_[static_cast<size_t>(y) * w_ + x]) * st;
+            lum_sum += f[static_cast<size_t>(y) * w_ + x];
+            solid_angle += st;
+        }
     }
     dist_ = Distribution2D(f, w_, h_);
+    const double mean = solid_angle > 0.0 ? lum_sum / solid_angle * intensity_ : 0.0;
+    mean_luminance_ = std::isfinite(mean) && mean > 0.0 ? static_cast<float>(mean) : 0.0f;
 }
 
 vec2 EnvironmentMap::dir_to_uv(const vec3& dir) const {
@@ -105,5 +113,8 @@ float EnvironmentMap::pdf(const vec3&, const vec3& wi) const {
 }
 
 vec3 EnvironmentMap::radiance(const vec3& dir) const { return texel(dir_to_uv(dir)); }
+
+// A surface under a uniform sky of radiance L receives pi L.
+float EnvironmentMap::importance(const vec3&, const vec3&) const { return kPi * mean_luminance_; }
 
 }  // namespace md3r

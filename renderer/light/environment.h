@@ -25,6 +25,7 @@ public:
     float pdf_at(const vec3& p, const vec3& n, const vec3& wi) const override;
     vec3 radiance(const vec3& dir) const override;
     bool infinite() const override { return true; }
+    float importance(const vec3& p, const vec3& n) const override;
 
 private:
     vec3 radiance_;
@@ -38,6 +39,7 @@ public:
     float pdf(const vec3& p, const vec3& wi) const override;
     vec3 radiance(const vec3& dir) const override;
     bool infinite() const override { return true; }
+    float importance(const vec3& p, const vec3& n) const override;
 
     // Direction ↔ lat-long coordinates in [0,1)^2 (world space, rotation applied).
     vec2 dir_to_uv(const vec3& dir) const;
@@ -48,6 +50,7 @@ private:
     std::vector<vec3> texels_;
     float rot_cos_ = 1.0f, rot_sin_ = 0.0f;
     float intensity_ = 1.0f;
+    float mean_luminance_ = 0.0f;  // solid-angle mean of the radiance's luminance (intensity applied)
     Distribution2D dist_;
     vec3 texel(vec2 uv) const;
 };

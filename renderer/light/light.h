@@ -53,6 +53,10 @@ public:
     virtual bool intersect(const Ray& /*ray*/, float& /*t*/) const { return false; }
     virtual bool infinite() const = 0;
     virtual bool delta() const { return false; }
+    // Estimated irradiance (luminance) the light gives a surface at p with normal n, occlusion
+    // ignored. It only guides which light next-event estimation picks among many
+    // (light_selection.h), so it may be rough, but 0 only where the light cannot reach (p, n).
+    virtual float importance(const vec3& p, const vec3& n) const = 0;
 };
 
 using LightList = std::vector<std::shared_ptr<const Light>>;

@@ -1,35 +1,41 @@
 // renderer/light/light_selection.h — which lights next-event estimation samples.
 // With few lights (<= kSampleAllMax) every light is sampled at every vertex (probability 1 each):
-// a sun + sky scene then has no light-selection noise. With more, one light is picked uniformly
-// (probability 1 / N; power-based selection is not implemented).
+// a sun + sky scene then has no light-selection noise. With more, one light is picked per light
+// sample, by the irradiance each is estimated to give the receiving point (Light::importance:
+// power, distance and orientation, no occlusion), mixed with a uniform share so that every light
+// keeps a probability of at least kUniformShare / N wherever the estimate is poor (docs/sampling.md).
 #pragma once
 
 #include "renderer/light/light.h"
 
 namespace md3r {
 
+enum class LightSelection : uint8_t {
+    Importance,  // by Light::importance at the receiving point (default)
+    Uniform,     // 1 / N each (for tests and comparisons)
+};
+
 class LightSelector {
 public:
     static constexpr int kSampleAllMax = 4;
+    static constexpr float kUniformShare = 0.1f;
+
+    explicit LightSelector(const LightList& lights, LightSelection mode = LightSelection::Importance)
+        : lights_(&lights), mode_(mode) {}
     // True when NEE loops over every light with probability 1.
     bool sample_all() const { return !lights_->empty() && static_cast<int>(lights_->size()) <= kSampleAllMax; }
-    explicit LightSelector(const LightList& lights) : lights_(&lights) {}
-    // Index of the chosen light for u in [0,1), and its probability; -1 when there are no lights.
-    int pick(float u, float& prob) const {
-        const int n = static_cast<int>(lights_->size());
-        if (n == 0) { prob = 0.0f; return -1; }
-        int i = static_cast<int>(u * static_cast<float>(n));
-        if (i >= n) i = n - 1;
-        prob = 1.0f / static_cast<float>(n);
-        return i;
-    }
-    float probability(int) const {
-        if (lights_->empty()) return 0.0f;
-        return sample_all() ? 1.0f : 1.0f / static_cast<float>(lights_->size());
-    }
+    // Index of the light chosen for u in [0,1) at receiving point p with normal n, and its
+    // probability; -1 when there are no lights.
+    int pick(float u, const vec3& p, const vec3& n, float& prob) const;
+    // Probability that pick() at (p, n) chooses light i (1 when every light is sampled).
+    float probability(int i, const vec3& p, const vec3& n) const;
 
 private:
     const LightList* lights_;
+    LightSelection mode_;
+    // Sum of the lights' importances at (p, n); 0 when selection is uniform there.
+    float total_importance(const vec3& p, const vec3& n) const;
+    float importance(int i, const vec3& p, const vec3& n) const;
 };
 
 }  // namespace md3r

@@ -18,6 +18,7 @@ SunLight::SunLight(const vec3& direction, float angular_diameter_deg, const vec3
     one_minus_cos_ = 2.0f * sh * sh;
     if (one_minus_cos_ <= 0.0f) cos_max_ = 1.0f;
     const float s = std::sin(half);
+    sin_half_ = s;
     radiance_ = half > 0.0f && cos_max_ < 1.0f ? irradiance / (kPi * s * s) : vec3(0.0f);
 }
 
@@ -44,6 +45,12 @@ float SunLight::pdf(const vec3&, const vec3& wi) const {
 vec3 SunLight::radiance(const vec3& dir) const {
     if (delta()) return vec3(0.0f);
     return glm::dot(dir, dir_) >= cos_max_ ? radiance_ : vec3(0.0f);
+}
+
+// Irradiance times the cosine at the receiver; the disk's edge still reaches sin(half) below its
+// centre's horizon.
+float SunLight::importance(const vec3&, const vec3& n) const {
+    return luminance(irradiance_) * std::clamp(glm::dot(n, dir_) + sin_half_, 0.0f, 1.0f);
 }
 
 }  // namespace md3r

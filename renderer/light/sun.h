@@ -18,10 +18,11 @@ public:
     vec3 radiance(const vec3& dir) const override;
     bool infinite() const override { return true; }
     bool delta() const override { return cos_max_ >= 1.0f; }
+    float importance(const vec3& p, const vec3& n) const override;
 
 private:
     vec3 dir_;
-    float cos_max_ = 1.0f, one_minus_cos_ = 0.0f;
+    float cos_max_ = 1.0f, one_minus_cos_ = 0.0f, sin_half_ = 0.0f;
     vec3 irradiance_, radiance_;
 };
 
