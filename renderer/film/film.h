@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "loaders/base/math.h"
+#include "renderer/core/big_buffer.h"
 #include "renderer/core/frame_image.h"
 #include "renderer/film/light_group_film.h"
 
@@ -87,8 +88,8 @@ public:
 
 private:
     int w_, h_;
-    std::vector<PixelAccum> px_;
-    std::vector<HalfAccum> halves_;  // 2 per pixel (even, odd) when on, else empty
+    BigVector<PixelAccum> px_;
+    BigVector<HalfAccum> halves_;  // 2 per pixel (even, odd) when on, else empty
 };
 
 }  // namespace md3r

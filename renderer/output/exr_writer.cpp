@@ -109,6 +109,7 @@ Expected<void> write_exr(const FrameImage& fb, const fs::path& path, const ExrOp
         try {
             Imf::Header header(fb.width, fb.height);
             header.compression() = to_imf(options.compression);
+            header.zipCompressionLevel() = std::clamp(options.zip_level, 1, 9);
             header.lineOrder() = Imf::INCREASING_Y;
             Imf::addWorldToCamera(header, to_imath(fb.world_to_camera));
             Imf::addWorldToNDC(header, to_imath(fb.world_to_ndc));

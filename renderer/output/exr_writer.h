@@ -17,6 +17,9 @@ namespace md3r {
 struct ExrOptions {
     enum class Compression { None, Zip, Zips, Piz };  // lossless only: data AOVs must survive exactly
     Compression compression = Compression::Zip;
+    // zlib level of Zip/Zips (1 fastest .. 9 smallest). 1, not OpenEXR's 4: on a 640x360 frame
+    // with every AOV it encodes in 0.6x the time for a 6 % larger file (docs/performance.md).
+    int zip_level = 1;
     int threads = 0;  // OpenEXR global thread pool size for compression; 0 = hardware threads
 };
 
