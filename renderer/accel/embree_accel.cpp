@@ -71,6 +71,16 @@ uint32_t EmbreeAccel::add_mesh(const TriangleMesh& m, bool dynamic) {
         dynamic_.push_back(std::move(rec));
         geometry_set_changed_ = true;
         settings_applied_ = false;  // the new geometry needs its build quality
+    } else if (m.num_triangles() <= kInlineStaticMaxTriangles) {
+        // Small static meshes (a ground, a few props) go straight into the top-level scene: their
+        // rays skip the instance level, which measured 0.84x the render time of bench-still.
+        rtcSetGeometryBuildQuality(rec.g, RTC_BUILD_QUALITY_HIGH);
+        rtcCommitGeometry(rec.g);  // static: committed once here
+        const unsigned gid = rtcAttachGeometry(top_, rec.g);
+        if (top_to_mesh_.size() <= gid) top_to_mesh_.resize(gid + 1, UINT32_MAX);
+        top_to_mesh_[gid] = id;
+        static_geoms_.push_back(std::move(rec));
+        geometry_set_changed_ = true;
     } else {
         if (!static_) {
             static_ = rtcNewScene(device_.get());

@@ -1,8 +1,10 @@
 // renderer/accel/embree_accel.h — the Embree 3 implementation of Accel.
 //
-// Layout: one top-level scene holding one triangle geometry per dynamic mesh plus (once any
-// static mesh exists) one identity instance of a separate static scene (HIGH quality, committed
-// only when a static mesh was added). One RTCDevice per Accel, created with the default config,
+// Layout: one top-level scene holding one triangle geometry per dynamic mesh and per small static
+// mesh (at most kInlineStaticMaxTriangles: a ground, small props; committed once, HIGH quality),
+// plus (once a larger static mesh exists) one identity instance of a separate static scene (HIGH
+// quality, committed only when a static mesh was added), so that big props are not rebuilt with
+// the characters every frame while small ones cost their rays no instance traversal. One RTCDevice per Accel, created with the default config,
 // so each Accel's error callback reports only its own errors.
 #pragma once
 
@@ -19,6 +21,10 @@ namespace md3r {
 
 class EmbreeAccel final : public Accel {
 public:
+    // Static meshes up to this size live in the top-level scene (rebuilding them with the dynamic
+    // ones costs well under a millisecond); larger ones in the instanced static scene.
+    static constexpr uint32_t kInlineStaticMaxTriangles = 4096;
+
     explicit EmbreeAccel(BvhPolicy policy);
     ~EmbreeAccel() override;
     Expected<void> init();

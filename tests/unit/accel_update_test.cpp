@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "renderer/accel/embree_accel.h"
 #include "tests/unit/accel_test_meshes.h"
 
 namespace md3r {
@@ -111,6 +112,46 @@ TEST(AccelUpdate, StaticMeshIsInstancedWithItsIdAndWorldNormal) {
         EXPECT_EQ(h.mesh, c);
         move_quad(character, 0.1f, -2);
         ASSERT_TRUE(accel->commit_frame().ok());
+    }
+}
+
+// Small static meshes live in the top-level scene, large ones in the instanced static scene
+// (EmbreeAccel::kInlineStaticMaxTriangles): both are hit with their own ids and exact distances,
+// next to a moving dynamic mesh, under either BVH policy.
+TEST(AccelUpdate, SmallAndLargeStaticMeshesAreBothHitWithTheirIds) {
+    TriangleMesh small = test::quad_mesh(-2, -2, -1, -1, -4);
+    // A large static grid: more triangles than the inline limit, at z = -5 over x, y in [1, 3].
+    const int n = 48;  // 2 * 48 * 48 = 4608 triangles
+    ASSERT_GT(2u * n * n, EmbreeAccel::kInlineStaticMaxTriangles);
+    TriangleMesh large;
+    large.allocate(static_cast<uint32_t>((n + 1) * (n + 1)), 1, false);
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i)
+            large.set_position(0, static_cast<uint32_t>(j * (n + 1) + i), vec3(1.0f + 2.0f * i / n, 1.0f + 2.0f * j / n, -5.0f));
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            const uint32_t a = static_cast<uint32_t>(j * (n + 1) + i), b = a + 1, c = a + n + 1, d = c + 1;
+            large.indices.insert(large.indices.end(), {a, b, d, a, d, c});
+        }
+    for (BvhPolicy p : {BvhPolicy::Refit, BvhPolicy::Rebuild}) {
+        TriangleMesh character = test::quad_mesh(-0.5f, -0.5f, 0.5f, 0.5f, -2);
+        auto accel = test::make_accel(p);
+        const uint32_t c = accel->add_dynamic_mesh(character);
+        const uint32_t s = accel->add_static_mesh(small);
+        const uint32_t l = accel->add_static_mesh(large);
+        for (int frame = 0; frame < 3; ++frame) {
+            ASSERT_TRUE(accel->commit_frame().ok());
+            Hit h;
+            ASSERT_TRUE(accel->intersect(down_ray(-1.5f, -1.5f), h));
+            EXPECT_EQ(h.mesh, s);
+            EXPECT_NEAR(h.t, 4.0f, 1e-5f);
+            ASSERT_TRUE(accel->intersect(down_ray(2.1f, 1.7f), h));
+            EXPECT_EQ(h.mesh, l);
+            EXPECT_NEAR(h.t, 5.0f, 1e-5f);
+            ASSERT_TRUE(accel->intersect(down_ray(0.1f * frame, 0.0f), h));
+            EXPECT_EQ(h.mesh, c);
+            move_quad(character, 0.1f, -2);
+        }
     }
 }
 
