@@ -95,7 +95,9 @@ struct SceneCameraKey {
     std::optional<float> aperture;        // else the camera's
 };
 
-enum class SceneCameraMode { Static, Keys, Turntable };
+// Framed is not a scene-file mode: the three-quarter view `md3render preview` builds, from the front
+// left and slightly above, that frames every character as posed at the frame (fov_deg wide).
+enum class SceneCameraMode { Static, Keys, Turntable, Framed };
 enum class SceneKeyInterp { Linear, CatmullRom };
 enum class SceneSpin { Camera, Character };
 

@@ -67,6 +67,11 @@ void Camera::prepare() {
     cached_frame_ = basis_of(cached_pose_);
 }
 
+bool Camera::prepared_for(int w, int h) const {
+    if (width != w || height != h) return false;
+    return poses.size() == 1 ? cached_ && same_pose(poses[0], cached_pose_) : !cached_;
+}
+
 CameraFrame Camera::frame_at(float time) const {
     if (cached_ && poses.size() == 1 && same_pose(poses[0], cached_pose_)) return cached_frame_;
     return basis_of(pose_at(time));

@@ -56,6 +56,9 @@ public:
     // Caches the frame of a single-pose (static) camera, so per-ray calls skip rebuilding it; the
     // cache is used only while poses still holds that one pose (render_frame calls this).
     void prepare();
+    // True when prepare() has run for the current poses at this resolution (render_frame then
+    // renders the scene as it is, without a copy of it).
+    bool prepared_for(int w, int h) const;
     CameraFrame frame_at(float time) const;
     // Distance of a world point along the view axis (camera-space -z) at time.
     float view_depth(const vec3& p, float time) const;

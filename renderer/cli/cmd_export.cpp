@@ -1,6 +1,8 @@
 // renderer/cli/cmd_export.cpp — `md3render export PLAYER --legs A --torso B --time T --out x.glb`:
 // the posed, textured character as a glTF 2.0 binary (world space = glTF's Y-up metres), skins
-// embedded as PNG, so the pose can be inspected in any glTF viewer.
+// embedded as PNG, so the pose can be inspected in any glTF viewer. The character is loaded and
+// posed through the shot path of `render` (character_scene.h, renderer/shot); this file only turns
+// the posed meshes into glTF.
 #include <algorithm>
 #include <iostream>
 #include <map>
@@ -8,27 +10,19 @@
 #include "loaders/gltf/gltf_writer.h"
 #include "loaders/gltf/png_encode.h"
 #include "loaders/image/image_reader.h"
-#include "loaders/q3/player_model.h"
-#include "loaders/vfs/vfs.h"
-#include "renderer/cli/asset_options.h"
+#include "loaders/scene/scene_parser.h"
+#include "renderer/cli/character_scene.h"
 #include "renderer/cli/command_registry.h"
-#include "renderer/cli/player_rig.h"
+#include "renderer/shot/player_rig.h"
+#include "renderer/shot/shot.h"
 
 namespace md3r::cli {
 
 namespace {
 
 struct ExportArgs {
-    std::string player;
-    std::string skin;
-    std::string team = "default";
-    std::string weapon;
-    int lod = 0;
-    std::string legs = "LEGS_IDLE";
-    std::string torso = "TORSO_STAND";
-    double time = 0.0;
+    CharacterArgs character;
     std::string out;
-    AssetOptions assets;
 };
 
 // The skin texture as PNG bytes (8-bit sRGB as stored), or empty when it cannot be decoded.
@@ -47,14 +41,10 @@ std::vector<std::byte> texture_png(const Vfs& vfs, const std::string& vpath, Dia
 
 }  // namespace
 
-// Builds the glTF scene of a posed player (shared with tests through the command only).
-static Expected<GltfScene> posed_player_scene(const Vfs& vfs, const PlayerModel& pm, AnimId legs, AnimId torso,
-                                              double t, Diagnostics& diags) {
-    CharacterRig rig = make_rig(pm, {{legs, 0.0, 1.0}}, {{torso, 0.0, 1.0}}, CharacterPlacement{});
-    CharacterMeshes meshes = make_character_meshes(rig, 1, visible_surfaces(pm));
-    const double times[1] = {t * 1000.0};
-    update_character_meshes(rig, times, meshes);
-
+// The glTF scene of a posed shot character (its meshes at time step 0).
+static Expected<GltfScene> posed_player_scene(const Vfs& vfs, const ShotCharacter& c, Diagnostics& diags) {
+    const PlayerModel& pm = c.model;
+    const CharacterMeshes& meshes = c.meshes;
     GltfScene scene;
     std::map<std::string, int> image_index;
     for (const SurfaceBinding& b : meshes.surfaces) {
@@ -96,36 +86,37 @@ static Expected<GltfScene> posed_player_scene(const Vfs& vfs, const PlayerModel&
     return scene;
 }
 
-static int run_export(const ExportArgs& a) {
-    auto vfs = mount_assets(a.assets);
-    if (!vfs) { std::cerr << "md3render export: " << vfs.error().str() << "\n"; return kExitUsage; }
-    auto legs = parse_channel_anim(a.legs, true);
-    if (!legs) { std::cerr << "md3render export: --legs: " << legs.error().str() << "\n"; return kExitUsage; }
-    auto torso = parse_channel_anim(a.torso, false);
-    if (!torso) { std::cerr << "md3render export: --torso: " << torso.error().str() << "\n"; return kExitUsage; }
-    if (!(a.time >= 0.0)) { std::cerr << "md3render export: --time must be >= 0\n"; return kExitUsage; }
-    Diagnostics diags, shader_diags;
-    ShaderLibrary shaders = load_shader_library(*vfs, shader_diags);
-    PlayerLoadOptions o;
-    o.model = a.player;
-    o.skin = a.skin;
-    o.team = a.team;
-    o.weapon = a.weapon;
-    o.lod = a.lod;
-    auto pm = load_player(*vfs, shaders, o, diags);
-    if (!pm) { std::cerr << "md3render export: " << pm.error().str() << "\n"; return kExitUsage; }
-    auto scene = posed_player_scene(*vfs, *pm, *legs, *torso, a.time, diags);
-    if (!scene) { std::cerr << "md3render export: " << scene.error().str() << "\n"; return kExitRenderError; }
-    if (auto w = write_glb(*scene, a.out); !w) {
-        std::cerr << "md3render export: " << w.error().str() << "\n";
-        return kExitRenderError;
+static int export_fail(const std::string& what, int status) {
+    std::cerr << "md3render export: " << what << "\n";
+    return status;
+}
+
+static int run_export(const ExportArgs& x) {
+    const CharacterArgs& a = x.character;
+    auto desc = character_scene(a);
+    if (!desc) return export_fail(desc.error().str(), kExitUsage);
+    if (auto legs = parse_channel_anim(a.legs, true); !legs) return export_fail("--legs: " + legs.error().str(), kExitUsage);
+    if (auto torso = parse_channel_anim(a.torso, false); !torso) return export_fail("--torso: " + torso.error().str(), kExitUsage);
+    if (!(a.time >= 0.0)) return export_fail("--time must be >= 0", kExitUsage);
+    desc->ground.enabled = false;
+    std::vector<Error> errors;
+    auto shot = build_shot(*desc, errors);
+    if (!errors.empty()) {
+        std::cerr << format_errors(errors);
+        return kExitUsage;
     }
-    for (const auto& d : diags.items())
+    if (auto f = prepare_frame(*shot, 0); !f) return export_fail(f.error().str(), kExitRenderError);
+    ShotState& st = *shot->state;
+    const ShotCharacter& c = *st.characters().front();
+    auto scene = posed_player_scene(st.vfs(), c, st.diagnostics());
+    if (!scene) return export_fail(scene.error().str(), kExitRenderError);
+    if (auto w = write_glb(*scene, x.out); !w) return export_fail(w.error().str(), kExitRenderError);
+    for (const auto& d : st.diagnostics().items())
         if (d.severity == Severity::Warning) std::cerr << d.str() << "\n";
     size_t verts = 0, tris = 0;
     for (const auto& p : scene->primitives) { verts += p.positions.size(); tris += p.indices.size() / 3; }
     std::cerr.flush();
-    std::cout << "wrote " << a.out << ": " << pm->name << " (" << a.legs << " + " << a.torso << " at " << a.time
+    std::cout << "wrote " << x.out << ": " << c.model.name << " (" << a.legs << " + " << a.torso << " at " << a.time
               << " s), " << scene->primitives.size() << " surfaces, " << verts << " vertices, " << tris
               << " triangles, " << scene->images.size() << " textures" << std::endl;
     return kExitOk;
@@ -133,17 +124,18 @@ static int run_export(const ExportArgs& a) {
 
 void add_export_command(CLI::App& root, std::vector<Command>& out) {
     auto args = std::make_shared<ExportArgs>();
+    CharacterArgs& c = args->character;
     CLI::App* sub = root.add_subcommand("export", "write a posed, textured player as glTF 2.0 binary (.glb)");
-    sub->add_option("player", args->player, "player model (sergei, or sergei/blue for model/skin)")->required();
-    sub->add_option("--skin", args->skin, "skin name (default: default)");
-    sub->add_option("--team", args->team, "default, red or blue");
-    sub->add_option("--weapon", args->weapon, "weapon folder under models/weapons2 (e.g. bfg)");
-    sub->add_option("--legs", args->legs, "legs animation (LEGS_* or BOTH_*), default LEGS_IDLE");
-    sub->add_option("--torso", args->torso, "torso animation (TORSO_* or BOTH_*), default TORSO_STAND");
-    sub->add_option("--time", args->time, "seconds since both animations started (default 0)");
+    sub->add_option("player", c.player, "player model (sergei, or sergei/blue for model/skin)")->required();
+    sub->add_option("--skin", c.skin, "skin name (default: default)");
+    sub->add_option("--team", c.team, "default, red or blue");
+    sub->add_option("--weapon", c.weapon, "weapon folder under models/weapons2 (e.g. bfg)");
+    sub->add_option("--legs", c.legs, "legs animation (LEGS_* or BOTH_*), default LEGS_IDLE");
+    sub->add_option("--torso", c.torso, "torso animation (TORSO_* or BOTH_*), default TORSO_STAND");
+    sub->add_option("--time", c.time, "seconds since both animations started (default 0)");
     sub->add_option("--out,-o", args->out, "output .glb path")->required();
-    sub->add_option("--lod", args->lod, "level of detail: 0 full (default), 1, 2 (the _1 / _2 MD3s)")->check(CLI::Range(0, 2));
-    add_asset_options(*sub, args->assets);
+    sub->add_option("--lod", c.lod, "level of detail: 0 full (default), 1, 2 (the _1 / _2 MD3s)")->check(CLI::Range(0, 2));
+    add_asset_options(*sub, c.assets);
     out.push_back({sub, [args] { return run_export(*args); }});
 }
 

@@ -1,96 +1,76 @@
 // renderer/cli/cmd_preview.cpp — `md3render preview PLAYER ... --out x.exr`: a framed
 // three-quarter view of one character on a ground under a default sky and sun, so a first
-// picture needs no scene file.
-#include <cmath>
+// picture needs no scene file. It builds the scene description (character_scene.h, camera mode
+// Framed) and renders frame 0 through the shot path of `render`.
 #include <iostream>
 
-#include "renderer/cli/asset_options.h"
+#include "loaders/scene/scene_parser.h"
+#include "renderer/cli/character_scene.h"
 #include "renderer/cli/command_registry.h"
 #include "renderer/cli/frame_writer.h"
-#include "renderer/cli/shot_state.h"
 #include "renderer/cli/warnings.h"
 #include "renderer/farm/batch_runner.h"
-#include "renderer/integrator/render_frame.h"
+#include "renderer/shot/player_rig.h"
+#include "renderer/shot/shot.h"
 
 namespace md3r::cli {
 
 namespace {
 
 struct PreviewArgs {
-    std::string player, skin, team = "default", weapon;
-    int lod = 0;
-    std::string legs = "LEGS_IDLE", torso = "TORSO_STAND";
-    double time = 0.0;
+    CharacterArgs character;
     int spp = 64;
     std::string res = "640x480";
     int threads = 0;
     float exposure = 0.0f;
     bool verbose = false;
     std::string out;
-    AssetOptions assets;
 };
+
+// The preview's own look (not the scene file's defaults): Blackman-Harris filter, 35° view.
+void set_preview_render(SceneDesc& d, int w, int h, const PreviewArgs& a) {
+    d.camera.mode = SceneCameraMode::Framed;
+    d.camera.fov_deg = 35.0f;
+    d.render.width = w;
+    d.render.height = h;
+    d.render.spp = a.spp;
+    d.render.threads = a.threads;
+    d.render.filter = SceneFilter::BlackmanHarris;
+}
+
+int fail_with(const std::string& what, int status) {
+    std::cerr << "md3render preview: " << what << "\n";
+    return status;
+}
 
 int run_preview(const PreviewArgs& a) {
     int w = 0, h = 0;
-    if (auto r = parse_resolution(a.res, w, h); !r) { std::cerr << "md3render preview: --res: " << r.error().str() << "\n"; return kExitUsage; }
-    if (a.spp < 1) { std::cerr << "md3render preview: --spp must be >= 1\n"; return kExitUsage; }
-    auto legs = parse_channel_anim(a.legs, true);
-    if (!legs) { std::cerr << "md3render preview: --legs: " << legs.error().str() << "\n"; return kExitUsage; }
-    auto torso = parse_channel_anim(a.torso, false);
-    if (!torso) { std::cerr << "md3render preview: --torso: " << torso.error().str() << "\n"; return kExitUsage; }
+    if (auto r = parse_resolution(a.res, w, h); !r) return fail_with("--res: " + r.error().str(), kExitUsage);
+    if (a.spp < 1) return fail_with("--spp must be >= 1", kExitUsage);
+    if (auto legs = parse_channel_anim(a.character.legs, true); !legs) return fail_with("--legs: " + legs.error().str(), kExitUsage);
+    if (auto torso = parse_channel_anim(a.character.torso, false); !torso)
+        return fail_with("--torso: " + torso.error().str(), kExitUsage);
     FrameOutputs out;
     out.exr = a.out;
     out.preview = std::filesystem::path(a.out).replace_extension(".png");
     out.exposure = a.exposure;
-    if (auto r = check_output_folders({out.exr, out.preview}); !r) {  // before loading and rendering
-        std::cerr << "md3render preview: " << r.error().str() << "\n";
-        return r.error().transient() ? kExitTransient : kExitRenderError;
+    if (auto r = check_output_folders({out.exr, out.preview}); !r)  // before loading and rendering
+        return fail_with(r.error().str(), r.error().transient() ? kExitTransient : kExitRenderError);
+    auto desc = character_scene(a.character);
+    if (!desc) return fail_with(desc.error().str(), kExitUsage);
+    set_preview_render(*desc, w, h, a);
+
+    std::vector<Error> errors;
+    auto shot = build_shot(*desc, errors);
+    if (!errors.empty()) {
+        std::cerr << format_errors(errors);
+        return kExitUsage;
     }
-    auto vfs = mount_assets(a.assets);
-    if (!vfs) { std::cerr << "md3render preview: " << vfs.error().str() << "\n"; return kExitUsage; }
-
-    ShotState shot(std::move(*vfs));
-    PlayerLoadOptions o;
-    o.model = a.player;
-    o.skin = a.skin;
-    o.team = a.team;
-    o.weapon = a.weapon;
-    o.lod = a.lod;
-    auto ch = shot.add_character("player", o, 1);
-    if (!ch) { std::cerr << "md3render preview: " << ch.error().str() << "\n"; return kExitUsage; }
-    ShotCharacter& c = **ch;
-    c.rig.legs = make_rig(c.model, {{*legs, 0.0, 1.0}}, {}, {}).legs;
-    c.rig.torso = make_rig(c.model, {}, {{*torso, 0.0, 1.0}}, {}).torso;
-    print_warnings(shot.diagnostics(), std::cerr, a.verbose);  // e.g. a weapon drawn with the default shader
-    shot.add_ground(SceneGround{});
-    if (auto r = shot.build(BvhPolicy::Auto); !r) { std::cerr << "md3render preview: " << r.error().str() << "\n"; return kExitRenderError; }
-    const double t_ms[1] = {a.time * 1000.0};
-    if (auto r = shot.update(t_ms); !r) { std::cerr << "md3render preview: " << r.error().str() << "\n"; return kExitRenderError; }
-
-    // Frame the character: three-quarter view from its front-left, slightly above.
-    vec3 lo, hi;
-    shot.character_bounds(lo, hi);
-    vec3 centre = 0.5f * (lo + hi);
-    float radius = 0.5f * glm::length(hi - lo);
-    const float fov = 35.0f;
-    float dist = radius / std::sin(glm::radians(fov) * 0.5f) * 1.05f;
-    vec3 dir = glm::normalize(vec3(std::sin(glm::radians(35.0f)), 0.25f, std::cos(glm::radians(35.0f))));
-    RenderScene& scene = shot.scene();
-    scene.camera.poses = {CameraPose{centre + dir * dist, centre, vec3(0, 1, 0), fov}};
-    scene.camera.width = w;
-    scene.camera.height = h;
-    scene.camera.focus_distance = dist;
-    shot.add_default_lights();
-
-    RenderSettings s;
-    s.width = w;
-    s.height = h;
-    s.spp = a.spp;
-    s.threads = a.threads;
+    print_warnings(shot->state->diagnostics(), std::cerr, a.verbose);  // e.g. a weapon drawn with the default shader
     RenderStats stats;
-    auto img = render_frame(scene, s, nullptr, &stats);
-    if (!img) { std::cerr << "md3render preview: " << img.error().str() << "\n"; return kExitRenderError; }
-    if (auto r = write_frame_outputs(*img, out); !r) { std::cerr << "md3render preview: " << r.error().str() << "\n"; return kExitRenderError; }
+    auto img = render_shot_frame(*shot, 0, nullptr, &stats);
+    if (!img) return fail_with(img.error().str(), kExitRenderError);
+    if (auto r = write_frame_outputs(*img, out); !r) return fail_with(r.error().str(), kExitRenderError);
     std::cout << "wrote " << out.exr.string() << " and " << out.preview.string() << ": " << w << "x" << h << ", "
               << a.spp << " spp, " << stats.seconds << " s, " << stats.mrays_per_second() << " Mrays/s" << std::endl;
     return kExitOk;
@@ -100,22 +80,23 @@ int run_preview(const PreviewArgs& a) {
 
 void add_preview_command(CLI::App& root, std::vector<Command>& out) {
     auto args = std::make_shared<PreviewArgs>();
+    CharacterArgs& c = args->character;
     CLI::App* sub = root.add_subcommand("preview", "render a framed view of one character (no scene file needed)");
-    sub->add_option("player", args->player, "player model (sergei, or sergei/blue)")->required();
-    sub->add_option("--skin", args->skin, "skin name");
-    sub->add_option("--team", args->team, "default, red or blue");
-    sub->add_option("--weapon", args->weapon, "weapon folder under models/weapons2");
-    sub->add_option("--legs", args->legs, "legs animation (default LEGS_IDLE)");
-    sub->add_option("--torso", args->torso, "torso animation (default TORSO_STAND)");
-    sub->add_option("--time", args->time, "seconds since the animations started");
+    sub->add_option("player", c.player, "player model (sergei, or sergei/blue)")->required();
+    sub->add_option("--skin", c.skin, "skin name");
+    sub->add_option("--team", c.team, "default, red or blue");
+    sub->add_option("--weapon", c.weapon, "weapon folder under models/weapons2");
+    sub->add_option("--legs", c.legs, "legs animation (default LEGS_IDLE)");
+    sub->add_option("--torso", c.torso, "torso animation (default TORSO_STAND)");
+    sub->add_option("--time", c.time, "seconds since the animations started");
     sub->add_option("--spp", args->spp, "samples per pixel (default 64)");
     sub->add_option("--res", args->res, "resolution WxH (default 640x480)");
     sub->add_option("--threads", args->threads, "worker threads (0 = all)");
     sub->add_option("--exposure", args->exposure, "preview exposure in stops");
     sub->add_option("--out,-o", args->out, "output .exr (a .png preview is written beside it)")->required();
-    sub->add_option("--lod", args->lod, "level of detail: 0 full (default), 1, 2 (the _1 / _2 MD3s)")->check(CLI::Range(0, 2));
+    sub->add_option("--lod", c.lod, "level of detail: 0 full (default), 1, 2 (the _1 / _2 MD3s)")->check(CLI::Range(0, 2));
     sub->add_flag("-v,--verbose", args->verbose, "every loader warning in full (else notes on stock model data are summarised)");
-    add_asset_options(*sub, args->assets);
+    add_asset_options(*sub, c.assets);
     out.push_back({sub, [args] { return run_preview(*args); }});
 }
 

@@ -12,13 +12,13 @@
 #include "renderer/cli/command_registry.h"
 #include "renderer/cli/frame_writer.h"
 #include "renderer/cli/report_writer.h"
-#include "renderer/cli/scene_shot.h"
 #include "renderer/cli/warnings.h"
 #include "renderer/farm/batch_runner.h"
 #include "renderer/farm/farm_env.h"
 #include "renderer/farm/farm_paths.h"
 #include "renderer/farm/frame_pattern.h"
 #include "renderer/farm/frame_range.h"
+#include "renderer/shot/shot.h"
 
 namespace md3r::cli {
 
@@ -160,7 +160,7 @@ int run_render(const RenderArgs& a) {
     opts.frames = frames;
     opts.skip_existing = a.skip_existing;
     opts.outputs_of = outputs_of;
-    opts.sidecar_job = job_members(a, desc, plan, shot->time_samples, preview);
+    opts.sidecar_job = job_members(a, desc, plan, shot->clock.time_samples, preview);
     Shot* s = shot.get();
     FrameRenderProgressFn render_one = [s, &desc, &plan, preview, keep_alpha, over_backdrop](
                                            int frame, const std::atomic<bool>& cancel,

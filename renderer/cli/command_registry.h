@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "renderer/core/version.h"
+
 namespace md3r::cli {
 
 // Exit statuses shared by every command.
@@ -16,8 +18,8 @@ inline constexpr int kExitRenderError = 1;   // runtime / render failure
 inline constexpr int kExitUsage = 2;         // usage, scene or input error
 inline constexpr int kExitTransient = 75;    // EX_TEMPFAIL: worth retrying
 
-// The version --version prints and sidecars/reports record.
-inline constexpr const char* kVersion = "0.1.0";
+// The version --version prints and sidecars/reports record (renderer/core/version.h).
+using md3r::kVersion;
 
 // The command line this process was started with (arguments shell-quoted where needed), set by run().
 const std::string& invocation();

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include <tbb/blocked_range.h>
@@ -118,11 +119,16 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
 
     const auto t_start = std::chrono::steady_clock::now();
 
-    // The camera renders at the settings' resolution.
-    RenderScene local = scene;
-    local.camera.width = settings.width;
-    local.camera.height = settings.height;
-    local.camera.prepare();
+    // The camera renders at the settings' resolution. A scene whose camera is prepared at it (the
+    // shot's prepare_frame) renders as it is; any other is copied once with its camera re-prepared.
+    std::optional<RenderScene> resized;
+    if (!scene.camera.prepared_for(settings.width, settings.height)) {
+        resized = scene;
+        resized->camera.width = settings.width;
+        resized->camera.height = settings.height;
+        resized->camera.prepare();
+    }
+    const RenderScene& local = resized ? *resized : scene;
 
     TraceContext ctx;
     ctx.scene = &local;

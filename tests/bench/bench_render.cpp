@@ -8,8 +8,8 @@
 #include <string>
 
 #include "renderer/cli/asset_options.h"
-#include "renderer/cli/player_rig.h"
-#include "renderer/cli/shot_state.h"
+#include "renderer/shot/player_rig.h"
+#include "renderer/shot/shot_state.h"
 #include "renderer/integrator/render_frame.h"
 #include "renderer/light/environment.h"
 #include "renderer/light/sun.h"
@@ -37,13 +37,13 @@ int main(int argc, char** argv) {
         for (BvhPolicy policy : {BvhPolicy::Rebuild, BvhPolicy::Refit}) {
             auto vfs = cli::mount_assets({});
             if (!vfs) { std::fprintf(stderr, "%s\n", vfs.error().str().c_str()); return 1; }
-            cli::ShotState shot(std::move(*vfs));
+            ShotState shot(std::move(*vfs));
             PlayerLoadOptions o;
             o.model = "sergei";
             auto c = shot.add_character("s", o, K);
             if (!c) { std::fprintf(stderr, "%s\n", c.error().str().c_str()); return 1; }
             (*c)->rig = [&] {
-                CharacterRig r = cli::make_rig((*c)->model, {{AnimId::LEGS_RUN, 0.0, 1.0}}, {{AnimId::TORSO_STAND, 0.0, 1.0}}, {});
+                CharacterRig r = make_rig((*c)->model, {{AnimId::LEGS_RUN, 0.0, 1.0}}, {{AnimId::TORSO_STAND, 0.0, 1.0}}, {});
                 r.parts = (*c)->rig.parts;
                 return r;
             }();

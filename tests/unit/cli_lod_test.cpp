@@ -5,7 +5,7 @@
 #include <filesystem>
 
 #include "loaders/scene/scene_parser.h"
-#include "renderer/cli/scene_shot.h"
+#include "renderer/shot/shot.h"
 #include "tests/support/run_command.h"
 #include "tests/support/test_data.h"
 
@@ -25,7 +25,7 @@ std::pair<std::string, size_t> loaded(const std::string& text) {
     EXPECT_TRUE(desc.ok()) << desc.error().str();
     if (!desc) return {};
     std::vector<Error> errors;
-    auto shot = cli::build_shot(*desc, errors);
+    auto shot = build_shot(*desc, errors);
     EXPECT_TRUE(errors.empty()) << errors.front().str();
     if (!errors.empty()) return {};
     const PlayerModel& m = shot->state->characters().front()->model;

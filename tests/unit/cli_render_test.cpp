@@ -7,7 +7,7 @@
 
 #include "loaders/scene/scene_parser.h"
 #include "renderer/anim/character_frame.h"
-#include "renderer/cli/scene_shot.h"
+#include "renderer/shot/shot.h"
 #include "renderer/output/exr_writer.h"
 #include "tests/support/run_command.h"
 #include "tests/support/test_data.h"
@@ -111,13 +111,13 @@ TEST(ShotAssembly, LookAtATagAimsAtTheTagsWorldPositionAtThatTime) {
     auto desc = parse_scene(text, "t.toml", std::filesystem::temp_directory_path());
     ASSERT_TRUE(desc.ok()) << desc.error().str();
     std::vector<Error> errors;
-    auto shot = cli::build_shot(*desc, errors);
+    auto shot = build_shot(*desc, errors);
     ASSERT_TRUE(errors.empty()) << errors.front().str();
     const CharacterRig& rig = shot->state->characters().front()->rig;
     vec3 prev(0.0f);
     for (double f : {1.0, 5.5, 12.0}) {
         vec3 tag;
-        ASSERT_TRUE(tag_world_position(rig, "tag_head", shot->frame_to_ms(f), tag));
+        ASSERT_TRUE(tag_world_position(rig, "tag_head", shot->clock.ms(f), tag));
         vec3 aim = shot->camera.at(f).pose.look_at;
         EXPECT_LT(glm::distance(aim, tag), 1e-5f);
         EXPECT_GT(tag.y, 1.0f);  // a head is above a metre

@@ -9,7 +9,7 @@
 
 #include "loaders/q3/player_files.h"
 #include "loaders/q3/player_model.h"
-#include "renderer/cli/shot_state.h"
+#include "renderer/shot/shot_state.h"
 #include "tests/support/test_data.h"
 
 namespace md3r {
@@ -54,14 +54,14 @@ TEST(SkinColour, EveryTeamSkinOfEveryPlayerKeepsItsTextureColour) {
         for (const auto& skin : list_skins(probe, name)) {
             Vfs vfs;
             ASSERT_TRUE(vfs.mount_base(test::baseoa_path()).ok());
-            cli::ShotState state(std::move(vfs));
+            ShotState state(std::move(vfs));
             PlayerLoadOptions o;
             o.model = name;
             o.skin = skin;
             auto ch = state.add_character("c", o, 1);
             ASSERT_TRUE(ch.ok()) << name << "/" << skin << ": " << ch.error().str();
             for (const SurfaceBinding& b : (*ch)->meshes.surfaces) {
-                const SurfaceMaterial& sm = cli::player_part((*ch)->model, b.part)->materials[b.surface];
+                const SurfaceMaterial& sm = player_part((*ch)->model, b.part)->materials[b.surface];
                 if (sm.image.empty() || sm.image[0] == '$') continue;
                 const ImageRGBA* img = state.image(sm.image);
                 if (!img) continue;

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "loaders/vfs/vfs.h"
-#include "renderer/cli/shot_state.h"
+#include "renderer/shot/shot_state.h"
 #include "tests/support/zip_builder.h"
 
 namespace {
@@ -31,7 +31,7 @@ TEST(CliTextureBudget, ImagesPastTheShotBudgetGetTheDefaultTextureWithAWarning) 
                                                      {"textures/c.tga", tga(4, 4)}}),
                                      "budget.pk3")
                     .ok());
-    cli::ShotState state(std::move(vfs));
+    ShotState state(std::move(vfs));
     state.set_texture_pixel_budget(100);
     ASSERT_NE(state.image("textures/a.tga"), nullptr);  // 64 of 100
     EXPECT_EQ(state.texture_pixels(), 64u);

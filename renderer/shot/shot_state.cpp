@@ -1,14 +1,15 @@
-// renderer/cli/shot_state.cpp — building and updating the render-ready scene of a job.
-#include "renderer/cli/shot_state.h"
+// renderer/shot/shot_state.cpp — building and updating the render-ready scene of a job.
+#include "renderer/shot/shot_state.h"
 
 #include <algorithm>
 
 #include "loaders/image/image_reader.h"
 #include "renderer/light/environment.h"
 #include "renderer/light/sun.h"
+#include "renderer/shot/object_ids.h"
 #include "renderer/texture/texture.h"
 
-namespace md3r::cli {
+namespace md3r {
 
 namespace {
 
@@ -119,7 +120,7 @@ Expected<ShotCharacter*> ShotState::add_character(const std::string& name, const
     auto c = std::make_unique<ShotCharacter>();
     c->name = name;
     c->model = std::move(*pm);
-    c->object_id = static_cast<uint32_t>(characters_.size());
+    c->object_id = ObjectIds::character(characters_.size());
     const PlayerModel& model = c->model;
     c->rig.parts.lower = &model.lower.model;
     c->rig.parts.upper = &model.upper.model;
@@ -174,7 +175,7 @@ void ShotState::add_ground(const SceneGround& g) {
         mesh->normals[0][i] = vec3(0, 1, 0);
     }
     mesh->indices = {0, 2, 1, 0, 3, 2};  // counter-clockwise seen from above (+Y)
-    mesh->object_id = 1000;
+    mesh->object_id = ObjectIds::kGround;
     mattes_.assign(*mesh, "ground", "ground", "ground");
     Material m;
     m.base_factor = g.color;
@@ -220,4 +221,4 @@ bool ShotState::character_bounds(vec3& lo, vec3& hi) const {
     return any;
 }
 
-}  // namespace md3r::cli
+}  // namespace md3r

@@ -1,7 +1,9 @@
-// renderer/cli/player_rig.cpp — PlayerModel + animation choices → CharacterRig.
-#include "renderer/cli/player_rig.h"
+// renderer/shot/player_rig.cpp — PlayerModel + animation choices → CharacterRig.
+#include "renderer/shot/player_rig.h"
 
-namespace md3r::cli {
+#include "renderer/shot/shot_clock.h"
+
+namespace md3r {
 
 AnimTiming anim_timing(const Animation& a) {
     AnimTiming t;
@@ -36,7 +38,7 @@ CharacterRig make_rig(const PlayerModel& pm, const std::vector<AnimStart>& legs,
     rig.placement = placement;
     auto plays = [&](const std::vector<AnimStart>& list) {
         std::vector<AnimPlay> out;
-        for (const auto& s : list) out.push_back({anim_timing(pm.anims[s.anim]), s.start_seconds * 1000.0, s.speed});
+        for (const auto& s : list) out.push_back({anim_timing(pm.anims[s.anim]), ShotClock::ms_of_seconds(s.start_seconds), s.speed});
         return out;
     };
     rig.legs = plays(legs);
@@ -63,4 +65,4 @@ SurfaceFilter visible_surfaces(const PlayerModel& pm) {
     };
 }
 
-}  // namespace md3r::cli
+}  // namespace md3r

@@ -1,12 +1,12 @@
-// renderer/cli/frame_metadata.cpp — software, camera and scene provenance attributes of a frame.
-#include "renderer/cli/frame_metadata.h"
+// renderer/shot/frame_metadata.cpp — software, camera and scene provenance attributes of a frame.
+#include "renderer/shot/frame_metadata.h"
 
 #include <cmath>
 
-#include "renderer/cli/command_registry.h"
 #include "renderer/core/sha256.h"
+#include "renderer/core/version.h"
 
-namespace md3r::cli {
+namespace md3r {
 
 namespace {
 
@@ -39,4 +39,4 @@ void add_frame_metadata(const Shot& shot, const CameraState& mid, const Camera& 
     image.extra["scene_overrides"] = join_overrides(d.overrides);
 }
 
-}  // namespace md3r::cli
+}  // namespace md3r

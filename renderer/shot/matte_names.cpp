@@ -1,9 +1,9 @@
-// renderer/cli/matte_names.cpp — mesh names → Cryptomatte ids and manifests.
-#include "renderer/cli/matte_names.h"
+// renderer/shot/matte_names.cpp — mesh names → Cryptomatte ids and manifests.
+#include "renderer/shot/matte_names.h"
 
 #include "renderer/core/cryptomatte.h"
 
-namespace md3r::cli {
+namespace md3r {
 
 void MatteNames::assign(TriangleMesh& mesh, const std::string& object, const std::string& material,
                         const std::string& asset) {
@@ -24,4 +24,4 @@ void MatteNames::add_metadata(FrameImage& image, const std::array<std::string, 3
     for (int l = 0; l < 3; ++l) add_cryptomatte_metadata(image, layers[l], names_[l]);
 }
 
-}  // namespace md3r::cli
+}  // namespace md3r

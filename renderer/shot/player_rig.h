@@ -1,4 +1,4 @@
-// renderer/cli/player_rig.h — turning a loaded PlayerModel and animation choices into a
+// renderer/shot/player_rig.h — turning a loaded PlayerModel and animation choices into a
 // CharacterRig (anim module input): which MD3 drives which part, animation tables → timings.
 #pragma once
 
@@ -9,7 +9,7 @@
 #include "loaders/q3/player_model.h"
 #include "renderer/anim/character_frame.h"
 
-namespace md3r::cli {
+namespace md3r {
 
 // Engine timing of one animation.cfg record.
 AnimTiming anim_timing(const Animation& a);
@@ -32,4 +32,4 @@ CharacterRig make_rig(const PlayerModel& player, const std::vector<AnimStart>& l
 SurfaceFilter visible_surfaces(const PlayerModel& player);
 const PlayerPart* player_part(const PlayerModel& player, PartId id);
 
-}  // namespace md3r::cli
+}  // namespace md3r

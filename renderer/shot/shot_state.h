@@ -1,4 +1,4 @@
-// renderer/cli/shot_state.h — the render-ready scene that persists across the frames of a job:
+// renderer/shot/shot_state.h — the render-ready scene that persists across the frames of a job:
 // loaded characters with their per-frame meshes, static geometry (ground, props), materials,
 // textures and the accel. Each frame: set sample times → rewrite vertices → commit → render.
 //
@@ -16,10 +16,10 @@
 #include "loaders/vfs/vfs.h"
 #include "renderer/anim/character_frame.h"
 #include "renderer/integrator/render_scene.h"
-#include "renderer/cli/matte_names.h"
-#include "renderer/cli/player_rig.h"
+#include "renderer/shot/matte_names.h"
+#include "renderer/shot/player_rig.h"
 
-namespace md3r::cli {
+namespace md3r {
 
 // The most texture pixels one shot decodes (skins, shader stages, props): 128 Mi pixels, i.e. about
 // 2 GiB of linear float RGBA (+ a third for MIP levels). Images past it get the default texture.
@@ -97,4 +97,4 @@ private:
     MatteNames mattes_;
 };
 
-}  // namespace md3r::cli
+}  // namespace md3r

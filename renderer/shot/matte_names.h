@@ -1,4 +1,4 @@
-// renderer/cli/matte_names.h — the Cryptomatte names of a shot's meshes (docs/aovs.md,
+// renderer/shot/matte_names.h — the Cryptomatte names of a shot's meshes (docs/aovs.md,
 // "Cryptomatte"): every mesh gets an object, a material and an asset name, hashed into its
 // TriangleMesh::crypto ids, and each layer's set of names becomes its manifest.
 //
@@ -16,7 +16,7 @@
 #include "renderer/core/frame_image.h"
 #include "renderer/core/mesh.h"
 
-namespace md3r::cli {
+namespace md3r {
 
 class MatteNames {
 public:
@@ -33,4 +33,4 @@ private:
     std::set<std::string> prop_objects_;
 };
 
-}  // namespace md3r::cli
+}  // namespace md3r
