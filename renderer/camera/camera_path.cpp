@@ -12,16 +12,29 @@ vec3 catmull_rom(const vec3& p0, const vec3& p1, const vec3& p2, const vec3& p3,
                    (-p0 + 3.0f * p1 - 3.0f * p2 + p3) * s3);
 }
 
+namespace {
+
+vec3 resolve(const AimPoint& a, double frame, const AimSources* sources) {
+    if (a.source < 0) return a.point;
+    return sources ? sources->aim_position(a.source, frame) : vec3(0.0f);
+}
+
+vec3 look_at_of(const std::optional<AimPoint>& a, const vec3& position, double frame, const AimSources* sources) {
+    return a ? resolve(*a, frame, sources) : position + vec3(0, 0, -1);
+}
+
+}  // namespace
+
 double Turntable::angle_deg(double frame) const {
     const double span = std::max(1.0, end_frame - start_frame + 1.0);
     return start_angle_deg + 360.0 * turns * (frame - start_frame) / span;
 }
 
-CameraPath CameraPath::fixed(vec3 position, TargetFn look_at, float fov_deg) {
+CameraPath CameraPath::fixed(vec3 position, std::optional<AimPoint> look_at, float fov_deg) {
     CameraPath p;
     p.mode_ = Mode::Static;
     p.position_ = position;
-    p.look_at_ = std::move(look_at);
+    p.look_at_ = look_at;
     p.fov_deg_ = fov_deg;
     return p;
 }
@@ -43,7 +56,7 @@ CameraPath CameraPath::orbit(Turntable t, float fov_deg) {
     return p;
 }
 
-CameraState CameraPath::at(double frame) const {
+CameraState CameraPath::at(double frame, const AimSources* sources) const {
     CameraState st;
     st.pose.up = up;
     st.aperture_radius = aperture_radius;
@@ -51,12 +64,12 @@ CameraState CameraPath::at(double frame) const {
     switch (mode_) {
         case Mode::Static:
             st.pose.position = position_;
-            st.pose.look_at = look_at_ ? look_at_(frame) : position_ + vec3(0, 0, -1);
+            st.pose.look_at = look_at_of(look_at_, position_, frame, sources);
             st.pose.fov_y_deg = fov_deg_;
             break;
         case Mode::Turntable: {
             const Turntable& t = turntable_;
-            const vec3 c = t.target ? t.target(frame) : vec3(0.0f);
+            const vec3 c = resolve(t.target, frame, sources);
             const double a = glm::radians(t.angle_deg(frame));
             vec3 offset(static_cast<float>(std::sin(a)) * t.radius, t.height, static_cast<float>(std::cos(a)) * t.radius);
             if (t.tilt_deg != 0.0f) {
@@ -76,7 +89,7 @@ CameraState CameraPath::at(double frame) const {
             if (i1 == 0 || i1 >= keys_.size()) {
                 const CameraKey& k = i1 == 0 ? keys_.front() : keys_.back();
                 st.pose.position = k.position;
-                st.pose.look_at = k.look_at ? k.look_at(frame) : k.position + vec3(0, 0, -1);
+                st.pose.look_at = look_at_of(k.look_at, k.position, frame, sources);
                 st.pose.fov_y_deg = k.fov_deg;
                 focus = k.focus_distance;
                 st.aperture_radius = k.aperture_radius;
@@ -94,8 +107,8 @@ CameraState CameraPath::at(double frame) const {
                 st.pose.position = glm::mix(a.position, b.position, s);
             }
             const float w = smooth01(s);
-            const vec3 la = a.look_at ? a.look_at(frame) : a.position + vec3(0, 0, -1);
-            const vec3 lb = b.look_at ? b.look_at(frame) : b.position + vec3(0, 0, -1);
+            const vec3 la = look_at_of(a.look_at, a.position, frame, sources);
+            const vec3 lb = look_at_of(b.look_at, b.position, frame, sources);
             st.pose.look_at = glm::mix(la, lb, w);
             st.pose.fov_y_deg = glm::mix(a.fov_deg, b.fov_deg, w);
             focus = glm::mix(a.focus_distance, b.focus_distance, w);

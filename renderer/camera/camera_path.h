@@ -1,29 +1,45 @@
 // renderer/camera/camera_path.h — camera motion over time: a static pose, keyframes (linear or
-// Catmull-Rom positions, smooth look-at / fov / focus), or a turntable orbit. Aim points may move
-// (a character's tag): they come from a callback evaluated at the same time.
+// Catmull-Rom positions, smooth look-at / fov / focus), or a turntable orbit. Aim points are data: a
+// world point, or a moving source (a character's tag) that the path's owner numbers and resolves
+// through AimSources at the same time.
 #pragma once
 
-#include <functional>
+#include <optional>
 #include <vector>
 
 #include "renderer/camera/camera.h"
 
 namespace md3r {
 
-// World-space point at a time in frames (e.g. a character's tag_head).
-using TargetFn = std::function<vec3(double frame)>;
+// An aim point: the world point `point`, or, with source >= 0, the moving point number `source`
+// of the AimSources passed to CameraPath::at (e.g. a character's tag_head).
+struct AimPoint {
+    vec3 point{0.0f};
+    int source = -1;
+    static AimPoint fixed(vec3 p) { return AimPoint{p, -1}; }
+    static AimPoint moving(int source) { return AimPoint{vec3(0.0f), source}; }
+};
+
+// Where moving aim points are at a time in frames.
+class AimSources {
+public:
+    virtual vec3 aim_position(int source, double frame) const = 0;
+
+protected:
+    ~AimSources() = default;
+};
 
 struct CameraKey {
     double frame = 0.0;
     vec3 position{0.0f};
-    TargetFn look_at;
+    std::optional<AimPoint> look_at;  // none: straight ahead (-Z)
     float fov_deg = 40.0f;
     float focus_distance = 0.0f;  // 0 = distance to the look-at point
     float aperture_radius = 0.0f;
 };
 
 struct Turntable {
-    TargetFn target;
+    AimPoint target;
     float radius = 3.0f;
     float height = 0.0f;          // above the target
     float turns = 1.0f;           // over [start_frame, end_frame + 1)
@@ -46,7 +62,7 @@ public:
     enum class Mode { Static, Keys, Turntable };
     enum class Interp { Linear, CatmullRom };
 
-    static CameraPath fixed(vec3 position, TargetFn look_at, float fov_deg);
+    static CameraPath fixed(vec3 position, std::optional<AimPoint> look_at, float fov_deg);
     static CameraPath keyed(std::vector<CameraKey> keys, Interp interp);
     static CameraPath orbit(Turntable t, float fov_deg);
 
@@ -54,7 +70,8 @@ public:
     float focus_distance = 0.0f;    // static / turntable; 0 = distance to target
     float aperture_radius = 0.0f;
 
-    CameraState at(double frame) const;
+    // The camera at a time in frames; moving aim points come from `sources` (at the origin without).
+    CameraState at(double frame, const AimSources* sources = nullptr) const;
 
 private:
     Mode mode_ = Mode::Static;
@@ -62,7 +79,7 @@ private:
     std::vector<CameraKey> keys_;
     Turntable turntable_;
     vec3 position_{0.0f};
-    TargetFn look_at_;
+    std::optional<AimPoint> look_at_;
     float fov_deg_ = 40.0f;
 };
 

@@ -206,8 +206,160 @@ int run_batch(const BatchOptions& opt, const FrameRenderFn& render) {
                      }));
 }
 
+namespace {
+
+using steady = std::chrono::steady_clock;
+
+// Removes stale temp files of dead writers in every output folder of the batch.
+void clean_stale_temps(const BatchOptions& opt, std::ostream& log) {
+    std::set<fs::path> dirs;
+    for (int f : opt.frames)
+        for (const auto& p : opt.outputs_of ? opt.outputs_of(f) : std::vector<fs::path>{})
+            dirs.insert(p.has_parent_path() ? p.parent_path() : fs::path("."));
+    for (const auto& d : dirs) {
+        std::error_code ec;
+        if (!fs::is_directory(d, ec)) continue;
+        if (size_t n = clean_stale_temp_files(d, "*"))
+            log << "removed " << n << " stale temp file" << (n == 1 ? "" : "s") << " in " << d.string() << std::endl;
+    }
+}
+
+// The batch's progress output: "Progress: N%" / ALF_PROGRESS lines (farm logs) and the terminal bar
+// with frame and batch ETAs.
+class BatchProgress {
+public:
+    BatchProgress(std::ostream& log, bool lines, bool bar, size_t total) : log_(log), lines_(lines), bar_(bar), total_(total) {}
+
+    size_t done = 0;     // frames processed (any outcome)
+    size_t written = 0;  // frames rendered or skipped
+
+    void clear_bar() {
+        if (bar_) log_ << "\r\033[K";
+    }
+    void frame_started(int frame) {
+        frame_start_ = steady::now();
+        fraction_ = 0.0;
+        label_ = "frame " + std::to_string(frame);
+    }
+    void frame_ended() {
+        fraction_ = 0.0;
+        label_.clear();
+        clear_bar();
+    }
+    void frame_rendered(double seconds) {
+        ++rendered_;
+        work_seconds_ += seconds;
+    }
+    void report();
+    // Inside a frame: redraw the bar at most 10 times a second, print log lines per whole percent.
+    void frame_progress(uint64_t d, uint64_t t) {
+        fraction_ = t == 0 ? 0.0 : std::clamp(static_cast<double>(d) / static_cast<double>(t), 0.0, 1.0);
+        const auto now = steady::now();
+        if ((bar_ && now - last_bar_ > std::chrono::milliseconds(100)) || (lines_ && percent() != last_pct_)) {
+            last_bar_ = now;
+            report();
+        }
+    }
+
+private:
+    int percent() const {
+        const double work = static_cast<double>(written) + fraction_;
+        return total_ == 0 ? 100 : static_cast<int>(work * 100.0 / static_cast<double>(total_));
+    }
+    void draw_bar(int pct);
+
+    std::ostream& log_;
+    bool lines_, bar_;
+    size_t total_;
+    double fraction_ = 0.0;
+    steady::time_point frame_start_ = steady::now(), last_bar_{};
+    double work_seconds_ = 0.0;  // wall time of rendered frames, for the batch ETA
+    int rendered_ = 0;
+    int last_pct_ = -1;
+    std::string label_;  // "frame 12" while one is in flight
+};
+
+void BatchProgress::report() {
+    const int pct = percent();
+    if (lines_ && pct != last_pct_) {
+        log_ << "Progress: " << pct << "%" << std::endl;
+        log_ << "ALF_PROGRESS " << pct << "%" << std::endl;
+    }
+    if (bar_) draw_bar(pct);
+    last_pct_ = pct;
+}
+
+void BatchProgress::draw_bar(int pct) {
+    const double in_frame = std::chrono::duration<double>(steady::now() - frame_start_).count();
+    // Seconds per frame: finished frames, else the frame in flight extrapolated.
+    const double per_frame = rendered_ > 0        ? work_seconds_ / rendered_
+                             : fraction_ > 0.01 ? in_frame / fraction_
+                                                : -1.0;
+    const double frame_eta = fraction_ > 0.01 ? in_frame / fraction_ * (1.0 - fraction_) : -1.0;
+    const double left = static_cast<double>(total_ - done) - fraction_;
+    const double batch_eta = per_frame >= 0 ? per_frame * left : -1.0;
+    const int width = 30, fill = std::clamp(pct, 0, 100) * width / 100;
+    log_ << "\r[" << std::string(fill, '=') << std::string(width - fill, ' ') << "] " << done << "/" << total_ << " frames "
+         << pct << "%";
+    if (!label_.empty()) log_ << " | " << label_ << " " << static_cast<int>(fraction_ * 100.0) << "% ETA " << format_eta(frame_eta);
+    log_ << " | batch ETA " << format_eta(batch_eta) << "\033[K" << std::flush;
+}
+
+// The stats sidecar next to the EXR; an error names the sidecar's final path and the OS reason.
+Expected<void> write_sidecar(const BatchOptions& opt, const std::string& host, const std::vector<fs::path>& outs, int frame,
+                             double secs, const FrameJobResult& r, int status, const std::string& msg, double cpu) {
+    if (!opt.stats_sidecar || outs.empty()) return {};
+    fs::path side = outs[0];
+    side += ".json";
+    FrameSidecarInfo info{cpu, utc_now_iso8601(), outs[0].string(), outs.size() > 1 ? outs[1].string() : "", opt.sidecar_job};
+    const std::string text = frame_stats_json(frame, secs, r, peak_rss_mb(), host, status, msg, info);
+    return write_file_atomic(side, [&](const fs::path& tmp) -> Expected<void> {
+        const SourceLoc loc{side.string()};
+        FILE* f = std::fopen(tmp.c_str(), "wb");
+        if (!f) return fail(Error::os(loc, "cannot open " + tmp.string(), errno));
+        const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+        const int write_errno = ok ? 0 : errno;
+        if (std::fclose(f) != 0 || !ok) return fail(Error::os(loc, "write failed", write_errno ? write_errno : errno));
+        return {};
+    });
+}
+
+// One frame's render, exceptions turned into errors.
+Expected<FrameJobResult> guarded_render(const FrameRenderProgressFn& render, int frame, const std::atomic<bool>& cancel,
+                                        const FrameProgressFn& progress) {
+    try {
+        return render(frame, cancel, progress);
+    } catch (const std::exception& ex) {
+        return fail(SourceLoc{}, std::string("exception: ") + ex.what());
+    } catch (...) {
+        return fail(SourceLoc{}, "unknown exception");
+    }
+}
+
+// The batch's exit status (docs/farm.md): signal, hard failure, transient failure, missing frames.
+int batch_status(const BatchSummary& sum, size_t total, bool cancelled, bool hard_failure, bool transient) {
+    if (cancelled) return g_signal != 0 ? 128 + g_signal : 130;
+    if (hard_failure) return 1;
+    if (transient) return 75;
+    if (static_cast<size_t>(sum.rendered + sum.skipped) != total) return 1;
+    return 0;
+}
+
+void print_summary(std::ostream& log, const BatchSummary& sum, size_t total, double render_secs, uint64_t rays, bool cancelled) {
+    const int missing = static_cast<int>(total) - sum.rendered - sum.skipped;
+    log << "Summary: " << total << " frames requested, " << sum.rendered << " rendered, " << sum.skipped << " skipped, " << missing
+        << " not written; " << fixed(sum.total_seconds, 2) << " s total";
+    if (sum.rendered > 0)
+        log << ", " << fixed(render_secs / sum.rendered, 3) << " s/frame, "
+            << fixed(render_secs > 0 ? static_cast<double>(rays) / 1e6 / render_secs : 0.0, 2) << " Mrays/s";
+    log << "; exit " << sum.exit_status;
+    if (cancelled) log << " (stopped by " << (g_signal == SIGTERM ? "SIGTERM" : g_signal == SIGINT ? "SIGINT" : "request") << ")";
+    log << std::endl;
+}
+
+}  // namespace
+
 int run_batch(const BatchOptions& opt, const FrameRenderProgressFn& render) {
-    using clock = std::chrono::steady_clock;
     std::ostream& log = opt.log ? *opt.log : std::cout;
     std::ostream& err = opt.err ? *opt.err : std::cerr;
     const bool tty = ::isatty(STDOUT_FILENO) == 1;
@@ -222,86 +374,12 @@ int run_batch(const BatchOptions& opt, const FrameRenderProgressFn& render) {
     const size_t total = opt.frames.size();
     auto outputs = [&](int f) { return opt.outputs_of ? opt.outputs_of(f) : std::vector<fs::path>{}; };
 
-    // Stale temp files of dead writers in every output folder.
-    if (opt.clean_stale_temps) {
-        std::set<fs::path> dirs;
-        for (int f : opt.frames)
-            for (const auto& p : outputs(f)) dirs.insert(p.has_parent_path() ? p.parent_path() : fs::path("."));
-        for (const auto& d : dirs) {
-            std::error_code ec;
-            if (!fs::is_directory(d, ec)) continue;
-            if (size_t n = clean_stale_temp_files(d, "*"))
-                log << "removed " << n << " stale temp file" << (n == 1 ? "" : "s") << " in " << d.string() << std::endl;
-        }
-    }
+    if (opt.clean_stale_temps) clean_stale_temps(opt, log);
+    BatchProgress progress(log, progress_lines, progress_bar, total);
+    const FrameProgressFn on_frame_progress = [&progress](uint64_t d, uint64_t t) { progress.frame_progress(d, t); };
 
-    size_t done = 0;     // frames processed (any outcome)
-    size_t written = 0;  // frames rendered or skipped
-    double frame_fraction = 0.0;
-    clock::time_point frame_start = clock::now(), last_bar = clock::time_point{};
-    double work_seconds = 0.0;  // wall time of rendered frames, for the batch ETA
-    int rendered_count = 0;
-    int last_pct = -1;
-    std::string bar_label;  // "frame 12" while one is in flight
-    auto clear_bar = [&] {
-        if (progress_bar) log << "\r\033[K";
-    };
-    auto report_progress = [&] {
-        const double work = static_cast<double>(written) + frame_fraction;
-        const int pct = total == 0 ? 100 : static_cast<int>(work * 100.0 / static_cast<double>(total));
-        if (progress_lines && pct != last_pct) {
-            log << "Progress: " << pct << "%" << std::endl;
-            log << "ALF_PROGRESS " << pct << "%" << std::endl;
-        }
-        if (progress_bar) {
-            const double in_frame = std::chrono::duration<double>(clock::now() - frame_start).count();
-            // Seconds per frame: finished frames, else the frame in flight extrapolated.
-            const double per_frame = rendered_count > 0              ? work_seconds / rendered_count
-                                     : frame_fraction > 0.01 ? in_frame / frame_fraction
-                                                               : -1.0;
-            const double frame_eta = frame_fraction > 0.01 ? in_frame / frame_fraction * (1.0 - frame_fraction) : -1.0;
-            const double left = static_cast<double>(total - done) - frame_fraction;
-            const double batch_eta = per_frame >= 0 ? per_frame * left : -1.0;
-            const int width = 30, fill = std::clamp(pct, 0, 100) * width / 100;
-            log << "\r[" << std::string(fill, '=') << std::string(width - fill, ' ') << "] " << done << "/" << total << " frames "
-                << pct << "%";
-            if (!bar_label.empty())
-                log << " | " << bar_label << " " << static_cast<int>(frame_fraction * 100.0) << "% ETA " << format_eta(frame_eta);
-            log << " | batch ETA " << format_eta(batch_eta) << "\033[K" << std::flush;
-        }
-        last_pct = pct;
-    };
-    // Inside a frame: redraw the bar at most 10 times a second, print log lines per whole percent.
-    FrameProgressFn on_frame_progress = [&](uint64_t d, uint64_t t) {
-        frame_fraction = t == 0 ? 0.0 : std::clamp(static_cast<double>(d) / static_cast<double>(t), 0.0, 1.0);
-        const auto now = clock::now();
-        const int pct = total == 0 ? 100 : static_cast<int>((static_cast<double>(written) + frame_fraction) * 100.0 / total);
-        if ((progress_bar && now - last_bar > std::chrono::milliseconds(100)) || (progress_lines && pct != last_pct)) {
-            last_bar = now;
-            report_progress();
-        }
-    };
-    // The stats sidecar next to the EXR; an error names the sidecar's final path and the OS reason.
-    auto write_sidecar = [&](const std::vector<fs::path>& outs, int frame, double secs, const FrameJobResult& r, int status,
-                             const std::string& msg, double cpu) -> Expected<void> {
-        if (!opt.stats_sidecar || outs.empty()) return {};
-        fs::path side = outs[0];
-        side += ".json";
-        FrameSidecarInfo info{cpu, utc_now_iso8601(), outs[0].string(), outs.size() > 1 ? outs[1].string() : "", opt.sidecar_job};
-        const std::string text = frame_stats_json(frame, secs, r, peak_rss_mb(), host, status, msg, info);
-        return write_file_atomic(side, [&](const fs::path& tmp) -> Expected<void> {
-            const SourceLoc loc{side.string()};
-            FILE* f = std::fopen(tmp.c_str(), "wb");
-            if (!f) return fail(Error::os(loc, "cannot open " + tmp.string(), errno));
-            const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-            const int write_errno = ok ? 0 : errno;
-            if (std::fclose(f) != 0 || !ok) return fail(Error::os(loc, "write failed", write_errno ? write_errno : errno));
-            return {};
-        });
-    };
-
-    report_progress();
-    const auto batch_start = clock::now();
+    progress.report();
+    const auto batch_start = steady::now();
     double render_secs = 0.0;
     uint64_t rays = 0;
     bool hard_failure = false, transient = false, cancelled = false;
@@ -326,14 +404,14 @@ int run_batch(const BatchOptions& opt, const FrameRenderProgressFn& render) {
         std::vector<fs::path> complete = outs;
         if (opt.stats_sidecar && !outs.empty()) complete.push_back(fs::path(outs[0]) += ".json");
         if (opt.skip_existing && all_exist(complete)) {
-            clear_bar();
+            progress.clear_bar();
             log << "frame " << frame << " skipped, exists " << count << ": " << main_out << std::endl;
             oc.state = FrameOutcome::State::Skipped;
             ++sum.skipped;
             sum.frames.push_back(oc);
-            ++done;
-            ++written;
-            report_progress();
+            ++progress.done;
+            ++progress.written;
+            progress.report();
             continue;
         }
         if (opt.check_writable && !outs.empty()) {
@@ -341,48 +419,36 @@ int run_batch(const BatchOptions& opt, const FrameRenderProgressFn& render) {
             if (!checked) {
                 const std::string why = checked.error().str();
                 const bool tr = is_transient_error(checked.error());
-                clear_bar();
+                progress.clear_bar();
                 err << "md3render: frame " << frame << " FAILED" << (tr ? " (transient)" : "") << ": " << why << std::endl;
                 oc.state = tr ? FrameOutcome::State::Transient : FrameOutcome::State::Failed;
                 oc.error = why;
                 (tr ? transient : hard_failure) = true;
                 ++sum.failed;
                 sum.frames.push_back(oc);
-                ++done;
-                report_progress();
+                ++progress.done;
+                progress.report();
                 if (!opt.keep_going) break;
                 continue;
             }
         }
-        clear_bar();
+        progress.clear_bar();
         log << "frame " << frame << " start " << count << std::endl;
-        const auto t0 = clock::now();
+        const auto t0 = steady::now();
         const double cpu0 = process_cpu_seconds();
-        frame_start = t0;
-        frame_fraction = 0.0;
-        bar_label = "frame " + std::to_string(frame);
-        Expected<FrameJobResult> r = [&]() -> Expected<FrameJobResult> {
-            try {
-                return render(frame, *cancel, on_frame_progress);
-            } catch (const std::exception& ex) {
-                return fail(SourceLoc{}, std::string("exception: ") + ex.what());
-            } catch (...) {
-                return fail(SourceLoc{}, "unknown exception");
-            }
-        }();
-        const double secs = std::chrono::duration<double>(clock::now() - t0).count();
+        progress.frame_started(frame);
+        Expected<FrameJobResult> r = guarded_render(render, frame, *cancel, on_frame_progress);
+        const double secs = std::chrono::duration<double>(steady::now() - t0).count();
         const double cpu = process_cpu_seconds() - cpu0;
         oc.seconds = secs;
-        frame_fraction = 0.0;
-        bar_label.clear();
-        clear_bar();
+        progress.frame_ended();
         if (r) {
             FrameJobResult& res = *r;
             if (res.mrays_per_s <= 0.0 && res.rays > 0 && (res.seconds > 0 || secs > 0))
                 res.mrays_per_s = static_cast<double>(res.rays) / 1e6 / (res.seconds > 0 ? res.seconds : secs);
             // A frame is its outputs plus its stats: when the sidecar cannot be written (disk full), the
             // outputs are removed and the frame fails with the sidecar's error, so --resume redoes it.
-            if (auto side = write_sidecar(outs, frame, secs, res, 0, {}, cpu); !side) {
+            if (auto side = write_sidecar(opt, host, outs, frame, secs, res, 0, {}, cpu); !side) {
                 std::error_code ignore;
                 for (const auto& p : outs) fs::remove(p, ignore);
                 Error e = side.error();
@@ -401,9 +467,8 @@ int run_batch(const BatchOptions& opt, const FrameRenderProgressFn& render) {
                     << " samples had a NaN/Inf radiance and were dropped to zero" << std::endl;
             oc.state = FrameOutcome::State::Rendered;
             ++sum.rendered;
-            ++written;
-            ++rendered_count;
-            work_seconds += secs;
+            ++progress.written;
+            progress.frame_rendered(secs);
         } else if (cancel->load()) {
             err << "md3render: frame " << frame << " abandoned (stop requested): " << r.error().str() << std::endl;
             oc.state = FrameOutcome::State::Cancelled;
@@ -416,12 +481,12 @@ int run_batch(const BatchOptions& opt, const FrameRenderProgressFn& render) {
             oc.error = r.error().str();
             (tr ? transient : hard_failure) = true;
             ++sum.failed;
-            if (auto side = write_sidecar(outs, frame, secs, FrameJobResult{}, tr ? 75 : 1, oc.error, cpu); !side)
+            if (auto side = write_sidecar(opt, host, outs, frame, secs, FrameJobResult{}, tr ? 75 : 1, oc.error, cpu); !side)
                 err << "md3render: frame " << frame << ": stats sidecar: " << side.error().str() << std::endl;
         }
         sum.frames.push_back(oc);
-        ++done;
-        report_progress();
+        ++progress.done;
+        progress.report();
         if (cancelled || cancel->load()) {
             cancelled = true;
             break;
@@ -429,26 +494,13 @@ int run_batch(const BatchOptions& opt, const FrameRenderProgressFn& render) {
         if ((hard_failure || transient) && !opt.keep_going) break;
     }
 
-    sum.total_seconds = std::chrono::duration<double>(clock::now() - batch_start).count();
+    sum.total_seconds = std::chrono::duration<double>(steady::now() - batch_start).count();
     for (size_t i = sum.frames.size(); i < total; ++i) sum.frames.push_back(FrameOutcome{opt.frames[i], FrameOutcome::State::Pending, 0.0, {}});
 
-    int status = 0;
-    if (cancelled) status = g_signal != 0 ? 128 + g_signal : 130;
-    else if (hard_failure) status = 1;
-    else if (transient) status = 75;
-    else if (static_cast<size_t>(sum.rendered + sum.skipped) != total) status = 1;
+    const int status = batch_status(sum, total, cancelled, hard_failure, transient);
     sum.exit_status = status;
-
-    clear_bar();
-    const int missing = static_cast<int>(total) - sum.rendered - sum.skipped;
-    log << "Summary: " << total << " frames requested, " << sum.rendered << " rendered, " << sum.skipped << " skipped, " << missing
-        << " not written; " << fixed(sum.total_seconds, 2) << " s total";
-    if (sum.rendered > 0)
-        log << ", " << fixed(render_secs / sum.rendered, 3) << " s/frame, "
-            << fixed(render_secs > 0 ? static_cast<double>(rays) / 1e6 / render_secs : 0.0, 2) << " Mrays/s";
-    log << "; exit " << status;
-    if (cancelled) log << " (stopped by " << (g_signal == SIGTERM ? "SIGTERM" : g_signal == SIGINT ? "SIGINT" : "request") << ")";
-    log << std::endl;
+    progress.clear_bar();
+    print_summary(log, sum, total, render_secs, rays, cancelled);
     if (opt.summary) *opt.summary = std::move(sum);
     return status;
 }

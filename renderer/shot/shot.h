@@ -7,6 +7,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "loaders/scene/scene_desc.h"
@@ -17,12 +18,23 @@
 
 namespace md3r {
 
-struct Shot {
+// A moving aim point of the camera path (AimPoint::source indexes Shot::aims): a character's chest
+// (tag_torso, else its placement) when `tag` is empty, else that tag of the character.
+struct ShotAim {
+    size_t character = 0;  // index into ShotState::characters()
+    std::string tag;
+};
+
+struct Shot final : AimSources {
     SceneDesc desc;
     std::unique_ptr<ShotState> state;
     CameraPath camera;
+    std::vector<ShotAim> aims;
     RenderSettings settings;
     ShotClock clock;
+
+    vec3 aim_position(int source, double frame) const override;
+    CameraState camera_at(double frame) const { return camera.at(frame, this); }
 };
 
 // The render-ready scene of one frame: `scene` is the shot's own (valid until the next

@@ -8,38 +8,30 @@ namespace md3r {
 
 namespace {
 
-// A world-space target (point, character centre, or tag) as a function of frame.
-TargetFn make_target(const SceneTarget& t, Shot& shot, std::vector<Error>& errors) {
-    if (t.kind == SceneTarget::Kind::Point) {
-        vec3 p = t.point;
-        return [p](double) { return p; };
-    }
-    ShotCharacter* c = shot.state->find_character(t.character);
-    if (!c) {
+std::optional<size_t> character_index(const ShotState& state, const std::string& name) {
+    const auto& cs = state.characters();
+    for (size_t i = 0; i < cs.size(); ++i)
+        if (cs[i]->name == name) return i;
+    return std::nullopt;
+}
+
+// A target (world point, character centre, or tag) as an aim point; the moving ones join shot.aims.
+AimPoint make_target(const SceneTarget& t, Shot& shot, std::vector<Error>& errors) {
+    if (t.kind == SceneTarget::Kind::Point) return AimPoint::fixed(t.point);
+    const std::optional<size_t> index = character_index(*shot.state, t.character);
+    if (!index) {
         errors.push_back(located(t.loc, "unknown character '" + t.character + "'"));
-        return [](double) { return vec3(0.0f); };
+        return AimPoint::fixed(vec3(0.0f));
     }
-    const ShotClock clock = shot.clock;
-    if (t.kind == SceneTarget::Kind::Character) {
-        // The character's chest: tag_torso's world position, or the placement when missing.
-        return [c, clock](double frame) {
-            vec3 p;
-            if (tag_world_position(c->rig, "tag_torso", clock.ms(frame), p)) return p;
-            return c->rig.placement.position;
-        };
-    }
+    const CharacterRig& rig = shot.state->characters()[*index]->rig;
     vec3 probe;
-    if (!tag_world_position(c->rig, t.tag, 0.0, probe)) {
+    if (t.kind == SceneTarget::Kind::Tag && !tag_world_position(rig, t.tag, 0.0, probe)) {
         errors.push_back(located(t.loc, "character '" + t.character + "' has no tag '" + t.tag +
-                                            "' (tags: tag_torso, tag_head" + (c->rig.parts.weapon ? ", tag_weapon, tag_barrel" : ", tag_weapon") + ")"));
-        return [](double) { return vec3(0.0f); };
+                                            "' (tags: tag_torso, tag_head" + (rig.parts.weapon ? ", tag_weapon, tag_barrel" : ", tag_weapon") + ")"));
+        return AimPoint::fixed(vec3(0.0f));
     }
-    std::string tag = t.tag;
-    return [c, clock, tag](double frame) {
-        vec3 p(0.0f);
-        tag_world_position(c->rig, tag, clock.ms(frame), p);
-        return p;
-    };
+    shot.aims.push_back(ShotAim{*index, t.kind == SceneTarget::Kind::Tag ? t.tag : std::string()});
+    return AimPoint::moving(static_cast<int>(shot.aims.size() - 1));
 }
 
 float fov_of(const SceneCamera& c) {
@@ -100,6 +92,20 @@ CameraPath turntable_path(const SceneCamera& cam, Shot& shot, std::vector<Error>
 }
 
 }  // namespace
+
+vec3 Shot::aim_position(int source, double frame) const {
+    const ShotAim& aim = aims.at(static_cast<size_t>(source));
+    const CharacterRig& rig = state->characters()[aim.character]->rig;
+    const double ms = clock.ms(frame);
+    vec3 p(0.0f);
+    if (!aim.tag.empty()) {
+        tag_world_position(rig, aim.tag, ms, p);
+        return p;
+    }
+    // The character's chest: tag_torso's world position, or the placement when missing.
+    if (tag_world_position(rig, "tag_torso", ms, p)) return p;
+    return rig.placement.position;
+}
 
 void build_camera(Shot& shot, std::vector<Error>& errors) {
     const SceneCamera& cam = shot.desc.camera;

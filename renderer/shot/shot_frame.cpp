@@ -41,8 +41,8 @@ Expected<PreparedFrame> prepare_frame(Shot& shot, int frame) {
         out.mid = framed_camera(*shot.state, shot.desc.camera, shot.camera.aperture_radius);
         scene.camera.poses.assign(static_cast<size_t>(clock.time_samples), out.mid.pose);
     } else {
-        for (double f : clock.sample_frames(frame)) scene.camera.poses.push_back(shot.camera.at(f).pose);
-        out.mid = shot.camera.at(clock.shutter_centre(frame));
+        for (double f : clock.sample_frames(frame)) scene.camera.poses.push_back(shot.camera_at(f).pose);
+        out.mid = shot.camera_at(clock.shutter_centre(frame));
     }
     scene.camera.width = shot.settings.width;
     scene.camera.height = shot.settings.height;

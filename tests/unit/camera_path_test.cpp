@@ -9,7 +9,11 @@
 using namespace md3r;
 
 namespace {
-TargetFn point(vec3 p) { return [p](double) { return p; }; }
+AimPoint point(vec3 p) { return AimPoint::fixed(p); }
+// Source 0 moves along +X, one metre per frame.
+struct MovingSource final : AimSources {
+    vec3 aim_position(int, double f) const override { return vec3(static_cast<float>(f), 1, 0); }
+};
 void expect_vec(const vec3& a, const vec3& b, float eps = 1e-5f) {
     EXPECT_NEAR(a.x, b.x, eps);
     EXPECT_NEAR(a.y, b.y, eps);
@@ -27,7 +31,7 @@ TEST(CameraPath, KeyedPathPassesThroughEveryKeyForBothInterpolations) {
             CameraState s = p.at(k.frame);
             expect_vec(s.pose.position, k.position);
             EXPECT_NEAR(s.pose.fov_y_deg, k.fov_deg, 1e-4f);
-            expect_vec(s.pose.look_at, k.look_at(k.frame));
+            expect_vec(s.pose.look_at, k.look_at->point);
         }
         // Outside the keys the path holds the end keys.
         expect_vec(p.at(-5).pose.position, keys.front().position);
@@ -73,9 +77,9 @@ TEST(Turntable, PositionsLieOnTheCircleAtTheRightAngles) {
 }
 
 TEST(CameraPath, LookAtAMovingTargetFollowsItAtEachTime) {
-    TargetFn moving = [](double f) { return vec3(static_cast<float>(f), 1, 0); };
-    CameraPath p = CameraPath::fixed({0, 1, 5}, moving, 40);
-    for (double f : {0.0, 2.5, 7.0}) expect_vec(p.at(f).pose.look_at, vec3(static_cast<float>(f), 1, 0));
+    const MovingSource sources;
+    CameraPath p = CameraPath::fixed({0, 1, 5}, AimPoint::moving(0), 40);
+    for (double f : {0.0, 2.5, 7.0}) expect_vec(p.at(f, &sources).pose.look_at, vec3(static_cast<float>(f), 1, 0));
     // Auto focus: distance to the look-at point.
-    EXPECT_NEAR(p.at(0).focus_distance, 5.0f, 1e-5f);
+    EXPECT_NEAR(p.at(0, &sources).focus_distance, 5.0f, 1e-5f);
 }

@@ -118,7 +118,7 @@ TEST(ShotAssembly, LookAtATagAimsAtTheTagsWorldPositionAtThatTime) {
     for (double f : {1.0, 5.5, 12.0}) {
         vec3 tag;
         ASSERT_TRUE(tag_world_position(rig, "tag_head", shot->clock.ms(f), tag));
-        vec3 aim = shot->camera.at(f).pose.look_at;
+        vec3 aim = shot->camera_at(f).pose.look_at;
         EXPECT_LT(glm::distance(aim, tag), 1e-5f);
         EXPECT_GT(tag.y, 1.0f);  // a head is above a metre
         if (f > 1.0) {
