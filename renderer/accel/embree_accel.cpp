@@ -15,6 +15,7 @@ EmbreeAccel::~EmbreeAccel() {
     for (auto* v : {&dynamic_, &static_geoms_})
         for (Geom& g : *v)
             if (g.g) rtcReleaseGeometry(g.g);
+    if (recorder_) recorder_->flush();
     if (instance_) rtcReleaseGeometry(instance_);
     if (top_) rtcReleaseScene(top_);
     if (static_) rtcReleaseScene(static_);
@@ -24,6 +25,8 @@ Expected<void> EmbreeAccel::init() {
     if (!device_.ok()) return fail(Error("embree: " + device_.create_error()));
     top_ = rtcNewScene(device_.get());
     if (!top_) return fail(Error("embree: rtcNewScene failed: " + device_.last_error()));
+    recorder_ = RayRecorder::from_env();
+    if (recorder_) recorder_id_ = recorder_->new_accel_id();
     return {};
 }
 
@@ -152,6 +155,12 @@ Expected<void> EmbreeAccel::commit_frame() {
     stats_.last_commit_refit = refit;
     stats_.last_commit_policy = eff;
     ++stats_.commits;
+    if (recorder_) [[unlikely]] {
+        std::vector<RecordedMesh> traced;
+        for (const Geom& g : dynamic_) traced.push_back({meshes_[g.mesh_id], true});
+        for (const Geom& g : static_geoms_) traced.push_back({meshes_[g.mesh_id], false});
+        recorder_->geometry(recorder_id_, refit_mode, traced);
+    }
     return {};
 }
 

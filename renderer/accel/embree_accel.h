@@ -14,6 +14,7 @@
 #include "renderer/accel/accel.h"
 #include "renderer/accel/ray_filter.h"
 #include "renderer/accel/embree_device.h"
+#include "renderer/accel/ray_recorder.h"
 
 namespace md3r {
 
@@ -68,6 +69,8 @@ private:
     int rebuild_every_ = 0;
     int commits_since_build_ = 0;
     AccelStats stats_;
+    RayRecorder* recorder_ = nullptr;   // MD3R_RECORD_RAYS (ray_recorder.h); nullptr: off
+    uint32_t recorder_id_ = 0;
 };
 
 }  // namespace md3r

@@ -1,4 +1,5 @@
-// renderer/accel/embree_query.cpp — closest-hit and any-hit queries (rtcIntersect1 / rtcOccluded1).
+// renderer/accel/embree_query.cpp — closest-hit and any-hit queries (rtcIntersect1 / rtcOccluded1),
+// each handed to the ray recorder when MD3R_RECORD_RAYS is set (ray_recorder.h).
 #include "renderer/accel/embree_accel.h"
 
 #include <cassert>
@@ -67,6 +68,9 @@ bool EmbreeAccel::intersect(const Ray& ray, Hit& hit) const {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     rtcIntersect1(top_, &ctx, &rh);
+    if (recorder_) [[unlikely]]
+        recorder_->ray(recorder_id_, rh.ray, ray.tmax,
+                       rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? kRecIntersectMiss : kRecIntersectHit);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
     return fill_hit(rh, hit);
 }
@@ -78,7 +82,9 @@ bool EmbreeAccel::occluded(const Ray& ray) const {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     rtcOccluded1(top_, &ctx, &r);
-    return r.tfar == -std::numeric_limits<float>::infinity();
+    const bool blocked = r.tfar == -std::numeric_limits<float>::infinity();
+    if (recorder_) [[unlikely]] recorder_->ray(recorder_id_, r, ray.tmax, blocked ? kRecOccludedBlocked : kRecOccludedClear);
+    return blocked;
 }
 
 }  // namespace md3r

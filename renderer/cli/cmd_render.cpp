@@ -182,7 +182,10 @@ int run_render(const RenderArgs& a) {
         out.over_backdrop = over_backdrop;
         out.view = desc.output.view == SceneView::Filmic ? ViewTransform::Filmic : ViewTransform::Standard;
         if (auto r = write_frame_outputs(*img, out); !r) return fail(r.error());
-        return job_result(stats, s->settings.spp, desc.render);
+        FrameJobResult res = job_result(stats, s->settings.spp, desc.render);
+        res.pose_ms = s->state->last_pose_ms();
+        res.bvh_ms = s->state->accel() ? s->state->accel()->stats().last_commit_ms : 0.0;
+        return res;
     };
     BatchSummary summary;
     opts.summary = &summary;

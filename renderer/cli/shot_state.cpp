@@ -2,6 +2,7 @@
 #include "renderer/cli/shot_state.h"
 
 #include <algorithm>
+#include <chrono>
 
 #include "loaders/image/image_reader.h"
 #include "renderer/light/environment.h"
@@ -200,7 +201,9 @@ Expected<void> ShotState::build(BvhPolicy policy) {
 }
 
 Expected<void> ShotState::update(std::span<const double> times) {
+    const auto t0 = std::chrono::steady_clock::now();
     for (auto& c : characters_) update_character_meshes(c->rig, times, c->meshes);
+    last_pose_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (!accel_) return fail(Error("internal: ShotState::update before build"));
     return accel_->commit_frame();
 }

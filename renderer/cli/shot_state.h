@@ -56,6 +56,9 @@ public:
     Expected<void> build(BvhPolicy policy);
     // Poses every character at the sample times (ms, K of them) and commits the accel.
     Expected<void> update(std::span<const double> sample_times_ms);
+    // Wall time of the last update's posing (vertex writes of every character, all K samples), ms;
+    // the BVH part is accel()->stats().last_commit_ms. Reported per frame in the stats sidecar.
+    double last_pose_ms() const { return last_pose_ms_; }
 
     RenderScene& scene() { return scene_; }
     // The Cryptomatte names of every mesh added so far (props name theirs through it).
@@ -93,6 +96,7 @@ private:
     std::shared_ptr<const Texture> default_texture_;
     uint64_t texture_budget_ = kMaxShotTexturePixels, texture_pixels_ = 0;
     std::unique_ptr<Accel> accel_;
+    double last_pose_ms_ = 0.0;
     RenderScene scene_;
     MatteNames mattes_;
 };

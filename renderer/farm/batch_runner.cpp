@@ -183,6 +183,7 @@ std::string frame_stats_json(int frame, double seconds, const FrameJobResult& r,
       << ", \"rejected_samples\": " << r.rejected_samples
       << ", \"peak_rss_mb\": " << fixed(rss_mb, 1) << ", \"host\": \"" << json_escape(host) << "\""
       << ", \"cpu_seconds\": " << fixed(info.cpu_seconds, 3) << ", \"mean_spp\": " << fixed(r.mean_spp, 2)
+      << ", \"pose_ms\": " << fixed(r.pose_ms, 3) << ", \"bvh_ms\": " << fixed(r.bvh_ms, 3)
       << ", \"date\": \"" << json_escape(info.date) << "\", \"exr\": \"" << json_escape(info.exr) << "\", ";
     if (!info.preview.empty()) o << "\"preview\": \"" << json_escape(info.preview) << "\", ";
     o << info.job << "\"exit\": " << exit_status;

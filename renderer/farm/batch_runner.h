@@ -33,6 +33,8 @@ struct FrameJobResult {
     double mrays_per_s = 0.0;
     uint64_t rejected_samples = 0;  // NaN/Inf camera samples (renderer/integrator/render_scene.h)
     double mean_spp = 0.0;          // camera samples per pixel traced (< spp with adaptive sampling; 0: unknown)
+    double pose_ms = 0.0;           // posing every character for the frame (all time samples), ms
+    double bvh_ms = 0.0;            // the accel's per-frame commit (BVH refit or build), ms
 };
 
 // Renders AND writes one frame's outputs atomically; returns an Error on failure. It should poll

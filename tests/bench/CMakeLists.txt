@@ -10,3 +10,8 @@ target_link_libraries(bench_render PRIVATE md3r_cli)
 # bench_denoise: RMSE against a reference, cost and flicker of the denoiser (docs/decisions/denoiser.md).
 add_executable(bench_denoise bench_denoise.cpp)
 target_link_libraries(bench_denoise PRIVATE md3r_denoise md3r_output)
+
+# bench_limit: replays an MD3R_RECORD_RAYS recording on bare Embree (1/4/8/16-wide, 1M streams),
+# one thread, against md3render's own ray rate (tests/bench/bench_limit.sh, docs/performance.md).
+add_executable(bench_limit bench_limit.cpp)
+target_link_libraries(bench_limit PRIVATE md3r_accel)

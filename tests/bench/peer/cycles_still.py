@@ -5,6 +5,7 @@
 # Usage: blender -b --factory-startup -t 2 --python-exit-code 1 --python cycles_still.py -- \
 #            posed.glb out.exr SPP SEED [adaptive]
 # Prints "render_seconds <s>" (the render call alone, as for md3render's render time).
+import os
 import sys
 import time
 
@@ -21,6 +22,8 @@ bpy.ops.wm.read_factory_settings(use_empty=True)
 bpy.ops.import_scene.gltf(filepath=glb)
 meshes = [o for o in bpy.context.scene.objects if o.type == "MESH"]
 lowest = min((o.matrix_world @ v.co).z for o in meshes for v in o.data.vertices)
+if os.environ.get("CYCLES_GROUND_Z"):  # a fixed ground (bench-anim: md3render's scene ground height)
+    lowest = float(os.environ["CYCLES_GROUND_Z"])
 
 
 def lambert(mat):
