@@ -3,7 +3,7 @@
 # (scenes/bench-still.toml) around 640x360 / 16 spp / 2 threads, one axis at a time: pixels
 # (320x180, 640x360, 1280x720), spp (16, 64), threads (1, 2), REPS times interleaved. Prints median
 # frame seconds (the batch's frame wall time, render + EXR), render seconds, CPU seconds, the
-# nanoseconds per pixel-sample and the ratios to the 640x360 / 16 spp / 2 thread base.
+# render and CPU nanoseconds per pixel-sample and the ratios to the 640x360 / 16 spp / 2 thread base.
 #   tests/bench/bench_scaling.sh [BUILD_DIR] [REPS]    (report also in BUILD_DIR/bench-scaling/report.md)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
@@ -28,8 +28,8 @@ report="$out/report.md"
   echo "scaling (bench-still): $(host_line)"
   echo "$reps repetition(s) per configuration, interleaved; medians"
   echo
-  echo "| resolution | spp | threads | frame s | render s | CPU s | ns per pixel-sample (render) | frame s vs base | work vs base |"
-  echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|"
+  echo "| resolution | spp | threads | frame s | render s | CPU s | ns per pixel-sample (render) | CPU ns per pixel-sample | frame s vs base | work vs base |"
+  echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
 } >"$report"
 base=$(med "${SEC[640x360/16/2]}")
 for c in "${configs[@]}"; do
@@ -37,7 +37,7 @@ for c in "${configs[@]}"; do
   k="$res/$spp/$thr"
   awk -v res="$res" -v spp="$spp" -v thr="$thr" -v s="$(med "${SEC[$k]}")" -v rs="$(med "${REN[$k]}")" -v cs="$(med "${CPU[$k]}")" -v b="$base" 'BEGIN {
     split(res, d, "x"); ps = d[1] * d[2] * spp; work = ps / (640 * 360 * 16);
-    printf "| %s | %d | %d | %.3f | %.3f | %.3f | %.1f | %.2f | %.2f |\n", res, spp, thr, s, rs, cs, rs * 1e9 / ps, s / b, work }' >>"$report"
+    printf "| %s | %d | %d | %.3f | %.3f | %.3f | %.1f | %.1f | %.2f | %.2f |\n", res, spp, thr, s, rs, cs, rs * 1e9 / ps, cs * 1e9 / ps, s / b, work }' >>"$report"
 done
 one=$(med "${SEC[640x360/16/1]}")
 awk -v a="$one" -v b="$base" 'BEGIN {printf "\n2 threads vs 1 at 640x360, 16 spp: %.2f x faster (frame seconds)\n", a / b}' >>"$report"
