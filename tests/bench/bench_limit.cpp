@@ -1,7 +1,8 @@
 // tests/bench/bench_limit.cpp — bench-limit's bare-Embree side (docs/performance.md, "The benchmark
 // suite"): replays a ray recording of md3render (MD3R_RECORD_RAYS=FILE, renderer/accel/ray_recorder.h)
 // on an Embree scene built from the recorded triangles with the accel's layout and build settings
-// (dynamic meshes in the top scene, static ones in a HIGH scene instanced with identity), on one
+// (dynamic and small static meshes in the top scene, larger static ones in a HIGH scene instanced
+// with identity, as renderer/accel/embree_accel.h lays them out), on one
 // thread, and prints Mrays/s for rtcIntersect1/rtcOccluded1, the 4/8/16-wide packets (rays grouped
 // in recorded order, closest-hit and shadow rays in separate streams) and rtcIntersect1M/rtcOccluded1M
 // streams (incoherent), with the fraction of the recorded results each reproduces.
@@ -20,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "renderer/accel/embree_accel.h"
 #include "renderer/accel/ray_recorder.h"
 
 using md3r::RecordedRay;
@@ -124,6 +126,10 @@ void build(Recording& rec, bool cull, Scene& s) {
         }
         if (m.dynamic) {
             rtcSetGeometryBuildQuality(g, rec.refit && m.steps == 1 ? RTC_BUILD_QUALITY_REFIT : RTC_BUILD_QUALITY_MEDIUM);
+            rtcCommitGeometry(g);
+            rtcAttachGeometry(s.top, g);
+        } else if (m.tris <= md3r::EmbreeAccel::kInlineStaticMaxTriangles) {  // as the accel: small static meshes inline
+            rtcSetGeometryBuildQuality(g, RTC_BUILD_QUALITY_HIGH);
             rtcCommitGeometry(g);
             rtcAttachGeometry(s.top, g);
         } else {
