@@ -214,21 +214,35 @@ void record_first_hit(const RenderScene& scene, const SurfaceHit& sh, const vec3
         out.motion = vec2(f1.x - f0.x, f0.y - f1.y) / scene.camera.shutter_frames;
 }
 
-// Shadow catcher at the primary hit: direct light (luminance) with and without occluders; the film
-// turns their ratio into alpha.
+// The next-event samples of a vertex, the one loop both estimators below share: every light (few
+// lights) or m picks (many), m samples each, except that a delta light sampled on its own is
+// sampled once (its samples would all be the same). visit(d, count) gets every valid sample, blocked
+// or not, with the number of samples its light takes (1 or m).
+template <class Visit>
+void for_each_light_sample(const TraceContext& ctx, const LightSelector& selector, const SurfaceHit& sh, int depth,
+                           int m, const PathSampler& rng, float time, uint64_t& rays, bool delta_only, Visit&& visit) {
+    const int n = nee_count(selector, ctx.scene->lights);
+    for (int j = 0; j < m; ++j)
+        for (int k = 0; k < n; ++k) {
+            const bool once = selector.sample_all() && ctx.scene->lights[k]->delta();
+            if (j > 0 && once) continue;
+            const DirectSample d = sample_direct(ctx, selector, sh, depth, k, j, m, rng, time, rays, delta_only);
+            if (d.valid) visit(d, once ? 1 : m);
+        }
+}
+
+// Shadow catcher at the primary hit: direct light (luminance) with and without occluders, one
+// sample per light; the film turns their ratio into alpha.
 void shade_catcher(const TraceContext& ctx, const LightSelector& selector, const SurfaceHit& sh, const PathSampler& rng,
                    float time, uint64_t& rays, FilmSample& out) {
     out.catcher = true;
-    const int n = nee_count(selector, ctx.scene->lights);
-    for (int k = 0; k < n; ++k) {
-        const DirectSample d = sample_direct(ctx, selector, sh, 0, k, 0, 1, rng, time, rays);
-        if (!d.valid) continue;
+    for_each_light_sample(ctx, selector, sh, 0, 1, rng, time, rays, false, [&](const DirectSample& d, int) {
         const float cosn = glm::dot(d.ls.wi, sh.n);
-        if (cosn <= 0.0f) continue;
+        if (cosn <= 0.0f) return;
         const float e = luminance(d.ls.radiance) * cosn / (d.ls.pdf * d.prob);
         out.catcher_unoccluded += e;
         out.catcher_occluded += e * d.T;
-    }
+    });
 }
 
 // The part of f(wo, wi) that a light with visibility `vis` reaches (light.diffuse/specular).
@@ -262,28 +276,22 @@ vec3 estimate_direct(const TraceContext& ctx, const LightSelector& selector, con
                      const PathState& st) {
     vec3 L(0.0f);
     const Sampling mode = ctx.settings->sampling;
-    const int n = nee_count(selector, ctx.scene->lights);
-    const int m = light_samples_at(ctx, depth);
-    const float mf = static_cast<float>(m);
-    for (int j = 0; j < m; ++j)
-        for (int k = 0; k < n; ++k) {
-            // A delta light sampled on its own gives the same sample every time: once is enough.
-            const bool once = selector.sample_all() && ctx.scene->lights[k]->delta();
-            if (j > 0 && once) continue;
-            // BSDF-only validation mode: only delta lights are sampled explicitly.
-            const DirectSample d = sample_direct(ctx, selector, sh, depth, k, j, m, rng, time, rays, mode == Sampling::Bsdf);
-            if (!d.valid || d.T <= 0.0f) continue;
-            const vec3 wi = frame.to_local(d.ls.wi);
-            const vec3 f = lobes_reaching(bsdf, wo, wi, d.light->visibility) * std::max(0.0f, wi.z);
-            if (!(max_component(f * d.ls.radiance) > 0.0f)) continue;
-            const float pl = d.ls.pdf * d.prob, count = once ? 1.0f : mf;
-            float w = 1.0f;  // an unshadowed light is reached by next-event samples alone
-            if (!d.ls.delta && mode == Sampling::Mis && d.light->visibility.shadow)
-                w = power_heuristic(count * pl, bsdf.pdf(wo, wi));
-            const vec3 c = f * d.ls.radiance * (d.T * w / (count * pl));
-            L += c;
-            st.emit_group(d.light->group, st.beta * c);
-        }
+    // BSDF-only validation mode: only delta lights are sampled explicitly.
+    const bool delta_only = mode == Sampling::Bsdf;
+    for_each_light_sample(ctx, selector, sh, depth, light_samples_at(ctx, depth), rng, time, rays, delta_only,
+                          [&](const DirectSample& d, int samples) {
+        if (d.T <= 0.0f) return;
+        const vec3 wi = frame.to_local(d.ls.wi);
+        const vec3 f = lobes_reaching(bsdf, wo, wi, d.light->visibility) * std::max(0.0f, wi.z);
+        if (!(max_component(f * d.ls.radiance) > 0.0f)) return;
+        const float pl = d.ls.pdf * d.prob, count = static_cast<float>(samples);
+        float w = 1.0f;  // an unshadowed light is reached by next-event samples alone
+        if (!d.ls.delta && mode == Sampling::Mis && d.light->visibility.shadow)
+            w = power_heuristic(count * pl, bsdf.pdf(wo, wi));
+        const vec3 c = f * d.ls.radiance * (d.T * w / (count * pl));
+        L += c;
+        st.emit_group(d.light->group, st.beta * c);
+    });
     return L;
 }
 
