@@ -77,27 +77,26 @@ uint32_t EmbreeAccel::add_mesh(const TriangleMesh& m, bool dynamic) {
     } else if (m.num_triangles() <= kInlineStaticMaxTriangles) {
         // Small static meshes (a ground, a few props) go straight into the top-level scene: their
         // rays skip the instance level, which measured 0.84x the render time of bench-still.
-        rtcSetGeometryBuildQuality(rec.g, RTC_BUILD_QUALITY_HIGH);
-        rtcCommitGeometry(rec.g);  // static: committed once here
-        const unsigned gid = rtcAttachGeometry(top_, rec.g);
-        if (top_to_mesh_.size() <= gid) top_to_mesh_.resize(gid + 1, UINT32_MAX);
-        top_to_mesh_[gid] = id;
-        static_geoms_.push_back(std::move(rec));
+        attach_static(std::move(rec), top_, top_to_mesh_);
         geometry_set_changed_ = true;
     } else {
         if (!static_) {
             static_ = rtcNewScene(device_.get());
             rtcSetSceneBuildQuality(static_, RTC_BUILD_QUALITY_HIGH);
         }
-        rtcSetGeometryBuildQuality(rec.g, RTC_BUILD_QUALITY_HIGH);
-        rtcCommitGeometry(rec.g);  // static: committed once here
-        const unsigned gid = rtcAttachGeometry(static_, rec.g);
-        if (static_to_mesh_.size() <= gid) static_to_mesh_.resize(gid + 1, UINT32_MAX);
-        static_to_mesh_[gid] = id;
-        static_geoms_.push_back(std::move(rec));
+        attach_static(std::move(rec), static_, static_to_mesh_);
         static_dirty_ = true;
     }
     return id;
+}
+
+void EmbreeAccel::attach_static(Geom rec, RTCScene scene, std::vector<uint32_t>& geom_to_mesh) {
+    rtcSetGeometryBuildQuality(rec.g, RTC_BUILD_QUALITY_HIGH);
+    rtcCommitGeometry(rec.g);  // static: committed once here
+    const unsigned gid = rtcAttachGeometry(scene, rec.g);
+    if (geom_to_mesh.size() <= gid) geom_to_mesh.resize(gid + 1, UINT32_MAX);
+    geom_to_mesh[gid] = rec.mesh_id;
+    static_geoms_.push_back(std::move(rec));
 }
 
 uint32_t EmbreeAccel::add_dynamic_mesh(const TriangleMesh& mesh) { return add_mesh(mesh, true); }

@@ -49,6 +49,8 @@ private:
         std::unique_ptr<RayFilterData> filter;
     };
     uint32_t add_mesh(const TriangleMesh& mesh, bool dynamic);
+    // Commits a static geometry once (HIGH quality), attaches it to `scene` and maps its geomID.
+    void attach_static(Geom rec, RTCScene scene, std::vector<uint32_t>& geom_to_mesh);
     RTCGeometry make_geometry(const TriangleMesh& mesh, Geom& rec);
     void apply_settings(BvhPolicy eff);
     bool fill_hit(const RTCRayHit& rh, Hit& hit) const;

@@ -290,10 +290,10 @@ TEST(ManyLights, EightSphereLightsMatchTheAnalyticSumPerPixel) {
     EXPECT_NEAR(rel / 144.0, 0.0, 0.004);
 }
 
-// Lights of very different reach (one bright sphere near the ground, five dim ones far up, a quad
-// facing away from half the ground): picking by estimated irradiance keeps every pixel's mean (both
-// modes match the analytic sum) and has less error than picking uniformly, by a measured factor
-// (0.21 x the RMSE of uniform picking at 64 spp, measured; the test allows 0.6 x).
+// Lights of very different reach (one bright sphere near the ground, five dim ones far up): picking
+// by estimated irradiance keeps every pixel's mean (both modes match the analytic sum) and has less
+// error than picking uniformly (0.21 x the RMSE of uniform picking at 64 spp, measured; the test
+// allows 0.6 x).
 TEST(ManyLights, PickingByImportanceKeepsTheMeanAndCutsTheError) {
     const float rho = 0.5f;
     TestScene ts;
