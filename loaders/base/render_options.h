@@ -30,9 +30,8 @@ struct RenderOptions {
     SamplerKind sampler = SamplerKind::Sobol;
     bool transparent_film = false;  // the background camera rays see adds no radiance (RGB premultiplied)
     // Adaptive sampling (docs/sampling.md): a pixel stops at the first checkpoint (min_spp, then
-    // doubling) where its two interleaved half-estimates agree to noise_threshold. Off by default:
-    // measured on bench-still it does not yet pay.
-    bool adaptive = false;
+    // doubling) where it and its neighbours have converged to noise_threshold; spp is the cap.
+    bool adaptive = true;
     float noise_threshold = 0.01f;
     int min_spp = 0;               // 0 = automatic: max(16, spp / 16), at most spp
 };

@@ -41,6 +41,25 @@ void PixelMattes::add(const float* ids, bool hit, float weight) {
     }
 }
 
+PixelMattes::Saved PixelMattes::save() const {
+    Saved out;
+    out.total = total_;
+    for (int l = 0; l < kCryptoLayers; ++l) {
+        out.count[l] = static_cast<uint8_t>(count_[l]);
+        out.entries.insert(out.entries.end(), entries_[l].begin(), entries_[l].begin() + count_[l]);
+    }
+    return out;
+}
+
+void PixelMattes::restore(const Saved& saved) {
+    total_ = saved.total;
+    size_t at = 0;
+    for (int l = 0; l < kCryptoLayers; ++l) {
+        count_[l] = saved.count[l];
+        for (int i = 0; i < count_[l]; ++i) entries_[l][i] = saved.entries[at++];
+    }
+}
+
 MatteFilm::MatteFilm(int width, int height, int levels)
     : w_(std::max(width, 0)), h_(std::max(height, 0)), levels_(std::clamp(levels, 0, kMaxCryptoLevels)) {
     if (levels_ > 0) data_.assign(static_cast<size_t>(w_) * h_ * kCryptoLayers * 2 * levels_, 0.0f);

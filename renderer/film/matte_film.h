@@ -40,6 +40,16 @@ public:
     int size(int layer) const { return count_[layer]; }
     const Entry& entry(int layer, int i) const { return entries_[layer][i]; }
 
+    // Adaptive sampling renders a pixel in several passes; between them its accumulation is kept in
+    // this compact form and restored exactly as it was (ids in the same order, the same sums).
+    struct Saved {
+        std::array<uint8_t, kCryptoLayers> count{};
+        float total = 0.0f;
+        std::vector<Entry> entries;  // layer 0's, then layer 1's, then layer 2's
+    };
+    Saved save() const;
+    void restore(const Saved& saved);
+
 private:
     // Only the first count_[l] entries of a layer are ever read: left uninitialised, so a pixel
     // without Cryptomatte costs nothing.

@@ -15,6 +15,7 @@
 #include "renderer/core/tiles.h"
 #include "renderer/film/film.h"
 #include "renderer/film/matte_film.h"
+#include "renderer/integrator/adaptive_passes.h"
 #include "renderer/integrator/path_tracer.h"
 
 namespace md3r {
@@ -28,38 +29,6 @@ bool materials_all_opaque(const RenderScene& scene) {
         if (m.kind == Material::Translucent) return false;
     return true;
 }
-
-// Adaptive sampling's stopping rule for one pixel: the filter-weighted estimates of the even and the
-// odd samples (two independent half-buffers) are compared at checkpoints min_spp · 2^k; the pixel
-// stops when sum_c |I_c - A_c| / (1e-4 + sqrt(sum_c I_c)) < noise_threshold, with I the whole
-// estimate and A the even half (the relative error measure Cycles also uses). Deterministic: only
-// this pixel's own samples decide.
-class PixelConvergence {
-public:
-    explicit PixelConvergence(const RenderSettings& s)
-        : on_(s.adaptive && s.spp > 1), threshold_(s.noise_threshold),
-          next_(std::clamp(s.min_spp > 0 ? s.min_spp : std::max(16, s.spp / 16), 2, std::max(s.spp, 2))) {}
-    // Adds sample s (weighted radiance, weight); true when the pixel has converged.
-    bool add(int s, const vec3& weighted, float w) {
-        if (!on_) return false;
-        (s % 2 == 0 ? even_ : odd_) += weighted;
-        (s % 2 == 0 ? w_even_ : w_odd_) += w;
-        if (s + 1 < next_) return false;
-        next_ *= 2;
-        if (!(w_even_ > 0.0f) || !(w_odd_ > 0.0f)) return false;
-        const vec3 whole = (even_ + odd_) / (w_even_ + w_odd_), half = even_ / w_even_;
-        const vec3 d = glm::abs(whole - half);
-        const float err = (d.r + d.g + d.b) / (1e-4f + std::sqrt(std::max(0.0f, whole.r + whole.g + whole.b)));
-        return err < threshold_;
-    }
-
-private:
-    bool on_;
-    float threshold_;
-    int next_;
-    vec3 even_{0.0f}, odd_{0.0f};
-    float w_even_ = 0.0f, w_odd_ = 0.0f;
-};
 
 bool any_shadow_catcher(const RenderScene& scene) {
     for (const auto& m : scene.materials)
@@ -101,6 +70,58 @@ bool any_area_light(const RenderScene& scene) {
         if (!l->infinite()) return true;
     return false;
 }
+
+struct TileCounts {
+    uint64_t rays = 0, rejected = 0, traced = 0;  // queries, NaN/Inf samples, camera samples
+};
+
+// A frame's per-pixel sampling: camera samples [range) of one pixel into the films.
+struct PixelSampling {
+    const TraceContext& ctx;
+    const Camera& camera;
+    const FilterSampler& filter;
+    const RenderSettings& settings;
+    Film& film;
+    LightGroupFilm& groups;
+    AdaptivePasses& adaptive;
+    bool mattes_on;
+
+    void run(int x, int y, SampleRange range, PixelMattes& pixel_mattes, TileCounts& c) const {
+        // Independent sampler: time stratified over the pixel's samples with a per-pixel
+        // Cranley–Patterson shift (the Sobol sampler's dimension 4 is stratified already).
+        const uint64_t pixel_key = PathSampler::pixel_key(settings.seed, settings.frame, x, y);
+        const float shift = SampleRng(pixel_key).uniform(4);
+        const PixelSeeds seeds(pixel_key);
+        const float spp_f = static_cast<float>(settings.spp);
+        for (int s = range.begin; s < range.end; ++s) {
+            const PathSampler rng(settings.sampler, seeds, settings.seed, settings.frame, x, y, s);
+            const FilterSampler::Offset fo = filter.sample(rng.uniform2(0));
+            const vec2 off = fo.offset;
+            const float w = fo.weight;
+            float t = rng.uniform(4);
+            if (settings.sampler == SamplerKind::Independent) {
+                t = (static_cast<float>(s) + t) / spp_f + shift;
+                t -= std::floor(t);
+            }
+            t = std::clamp(t, 0.0f, 0.99999994f);
+            const vec2 film_pos(static_cast<float>(x) + 0.5f + off.x, static_cast<float>(y) + 0.5f + off.y);
+            // The lens sample only moves the origin of a camera with an aperture.
+            const vec2 lens_u = camera.aperture_radius > 0.0f ? rng.uniform2(2) : vec2(0.5f);
+            const CameraRay cr = camera.generate_ray(film_pos, lens_u, t, false);
+            FilmSample fs = trace_camera_sample(ctx, cr, rng, c.rays);
+            if (!std::isfinite(fs.radiance.r + fs.radiance.g + fs.radiance.b)) {
+                ++c.rejected;  // counted and reported (stats, sidecar, log), never silently zeroed
+                fs.radiance = vec3(0.0f);
+                fs.groups.fill(vec3(0.0f));
+            }
+            film.add(x, y, fs, off, w, s);
+            if (groups.enabled() && !fs.catcher) groups.add(x, y, fs.groups, w);
+            if (mattes_on) pixel_mattes.add(fs.crypto, fs.hit, w);
+            ++c.traced;
+            adaptive.add(x, y, s, fs.radiance * w, w);
+        }
+    }
+};
 
 }  // namespace
 
@@ -145,64 +166,37 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
     Film film(settings.width, settings.height, settings.half_buffers);
     MatteFilm mattes(settings.width, settings.height, settings.cryptomatte_levels);
     LightGroupFilm groups(settings.width, settings.height, static_cast<int>(local.light_groups.size()));
+    AdaptivePasses adaptive(settings, settings.width, settings.height);
+    // A pixel rendered over several passes keeps its Cryptomatte accumulation between them.
+    std::vector<PixelMattes::Saved> saved_mattes;
+    if (adaptive.on() && mattes.enabled()) saved_mattes.resize(static_cast<size_t>(settings.width) * settings.height);
+    const PixelSampling sampling{ctx, local.camera, filter, settings, film, groups, adaptive, mattes.enabled()};
     const std::vector<Tile> tiles = make_tiles(settings.width, settings.height, settings.tile_size);
-    struct TileCounts {
-        uint64_t rays = 0, rejected = 0, traced = 0;  // queries, NaN/Inf samples, camera samples
-    };
     std::vector<TileCounts> tile_counts(tiles.size());
     const uint64_t total = static_cast<uint64_t>(settings.width) * settings.height * settings.spp;
     std::atomic<bool> cancelled{false};
 
-    auto render_tile = [&](const Tile& tile) {
+    auto render_tile = [&](const Tile& tile, size_t pass) {
         if ((progress && progress->cancel.load()) || cancelled.load()) {
             cancelled = true;
             return;
         }
         ScopedFtzDaz ftz;
-        TileCounts c;
-        uint64_t& rays = c.rays;
-        const float spp_f = static_cast<float>(settings.spp);
+        const SampleRange range = adaptive.passes()[pass];
+        const bool last = adaptive.last_pass(pass);
         for (int y = tile.y0; y < tile.y1; ++y)
             for (int x = tile.x0; x < tile.x1; ++x) {
-                // Independent sampler: time stratified over the pixel's samples with a per-pixel
-                // Cranley–Patterson shift (the Sobol sampler's dimension 4 is stratified already).
-                const uint64_t pixel_key = PathSampler::pixel_key(settings.seed, settings.frame, x, y);
-                const float shift = SampleRng(pixel_key).uniform(4);
-                const PixelSeeds seeds(pixel_key);
-                PixelConvergence conv(settings);
+                if (!adaptive.active(x, y)) continue;
+                const size_t i = static_cast<size_t>(y) * settings.width + x;
                 PixelMattes pixel_mattes;
-                for (int s = 0; s < settings.spp; ++s) {
-                    const PathSampler rng(settings.sampler, seeds, settings.seed, settings.frame, x, y, s);
-                    const FilterSampler::Offset fo = filter.sample(rng.uniform2(0));
-                    const vec2 off = fo.offset;
-                    const float w = fo.weight;
-                    float t = rng.uniform(4);
-                    if (settings.sampler == SamplerKind::Independent) {
-                        t = (static_cast<float>(s) + t) / spp_f + shift;
-                        t -= std::floor(t);
-                    }
-                    t = std::clamp(t, 0.0f, 0.99999994f);
-                    const vec2 film_pos(static_cast<float>(x) + 0.5f + off.x, static_cast<float>(y) + 0.5f + off.y);
-                    // The lens sample only moves the origin of a camera with an aperture.
-                    const vec2 lens_u = local.camera.aperture_radius > 0.0f ? rng.uniform2(2) : vec2(0.5f);
-                    const CameraRay cr = local.camera.generate_ray(film_pos, lens_u, t, false);
-                    FilmSample fs = trace_camera_sample(ctx, cr, rng, rays);
-                    if (!std::isfinite(fs.radiance.r + fs.radiance.g + fs.radiance.b)) {
-                        ++c.rejected;  // counted and reported (stats, sidecar, log), never silently zeroed
-                        fs.radiance = vec3(0.0f);
-                        fs.groups.fill(vec3(0.0f));
-                    }
-                    film.add(x, y, fs, off, w, s);
-                    if (groups.enabled() && !fs.catcher) groups.add(x, y, fs.groups, w);
-                    if (mattes.enabled()) pixel_mattes.add(fs.crypto, fs.hit, w);
-                    ++c.traced;
-                    if (conv.add(s, fs.radiance * w, w)) break;
-                }
-                mattes.store(x, y, pixel_mattes);
+                if (!saved_mattes.empty() && pass > 0) pixel_mattes.restore(saved_mattes[i]);
+                sampling.run(x, y, range, pixel_mattes, tile_counts[tile.index]);
+                if (!mattes.enabled()) continue;
+                if (saved_mattes.empty() || last) mattes.store(x, y, pixel_mattes);
+                else saved_mattes[i] = pixel_mattes.save();
             }
-        tile_counts[tile.index] = c;
         if (progress) {
-            const uint64_t n = static_cast<uint64_t>(tile.x1 - tile.x0) * (tile.y1 - tile.y0) * settings.spp;
+            const uint64_t n = static_cast<uint64_t>(tile.x1 - tile.x0) * (tile.y1 - tile.y0) * (range.end - range.begin);
             const uint64_t done = progress->samples_done.fetch_add(n) + n;
             if (progress->callback) {
                 std::lock_guard<std::mutex> lock(progress->mutex);
@@ -213,12 +207,24 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
 
     const int threads = settings.threads > 0 ? settings.threads : tbb::task_arena::automatic;
     tbb::task_arena arena(threads);
-    arena.execute([&] {
-        tbb::parallel_for(tbb::blocked_range<size_t>(0, tiles.size(), 1), [&](const tbb::blocked_range<size_t>& r) {
-            for (size_t i = r.begin(); i != r.end(); ++i) render_tile(tiles[i]);
+    for (size_t pass = 0; pass < adaptive.passes().size() && !cancelled.load(); ++pass) {
+        arena.execute([&] {
+            tbb::parallel_for(tbb::blocked_range<size_t>(0, tiles.size(), 1), [&](const tbb::blocked_range<size_t>& r) {
+                for (size_t i = r.begin(); i != r.end(); ++i) render_tile(tiles[i], pass);
+            });
         });
-    });
+        adaptive.end_pass(pass);
+    }
     if (cancelled.load()) return fail(SourceLoc{}, "render cancelled");
+    // Pixels that stopped before the last pass store their Cryptomatte accumulation now.
+    if (!saved_mattes.empty())
+        for (int y = 0; y < settings.height; ++y)
+            for (int x = 0; x < settings.width; ++x) {
+                if (adaptive.active(x, y)) continue;
+                PixelMattes pixel_mattes;
+                pixel_mattes.restore(saved_mattes[static_cast<size_t>(y) * settings.width + x]);
+                mattes.store(x, y, pixel_mattes);
+            }
 
     uint64_t rays = 0, rejected = 0, traced = 0;
     for (const TileCounts& t : tile_counts) {

@@ -127,6 +127,7 @@ inline RenderSettings box_settings(int w, int h, int spp) {
     s.filter = FilterKind::Box;
     s.filter_radius = 0.5f;
     s.seed = 7;
+    s.adaptive = false;  // every pixel gets spp samples: the tests' noise bounds assume it (adaptive_test.cpp turns it on)
     return s;
 }
 

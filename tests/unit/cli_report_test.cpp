@@ -118,7 +118,7 @@ TEST(CliReport, ModelOfAPartialBatchFromRealSidecars) {
     EXPECT_EQ(r->job.max_depth, 2);
     EXPECT_EQ(r->job.frames_spec, "1-4");
     ASSERT_TRUE(r->job.adaptive.has_value());
-    EXPECT_FALSE(*r->job.adaptive);
+    EXPECT_TRUE(*r->job.adaptive);  // the default (docs/scene-format.md)
     EXPECT_GE(r->job.time_samples, 1);
     EXPECT_EQ(r->job.version, "0.1.0");
     EXPECT_NE(r->job.command.find("render"), std::string::npos) << r->job.command;

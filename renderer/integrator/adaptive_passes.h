@@ -1,0 +1,62 @@
+// renderer/integrator/adaptive_passes.h — adaptive sampling's passes and stopping rule
+// (docs/sampling.md, "Adaptive sampling"): which camera samples each pass renders, and which pixels
+// are still sampled in the next one.
+//
+// Without adaptive sampling there is one pass, [0, spp). With it the passes end at checkpoints
+// c = min_spp, 2·min_spp, 4·min_spp, … (the last one at spp, the cap). At a checkpoint each active
+// pixel compares its estimate I over samples [0, c) with its estimate P over the first half [0, c/2):
+//     err = Σ_c |I_c − P_c| / (1e-4 + √Σ_c I_c)
+// (the relative error Cycles also uses). Both halves are well-spread runs of the pixel's Owen-scrambled
+// Sobol sequence, so their difference is noise, not the difference between two parts of the pixel's
+// footprint, which an even/odd split of that sequence measures. A pixel stops when it and its eight
+// neighbours that are still active all pass (err < noise_threshold): a pixel whose samples agree by
+// chance beside noisy neighbours keeps sampling. Decisions are taken between passes from the
+// pixels' own sums, so a frame is bit-identical for any thread count and tile size.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "renderer/integrator/render_scene.h"
+
+namespace md3r {
+
+struct SampleRange {
+    int begin = 0, end = 0;  // camera sample indices [begin, end)
+};
+
+class AdaptivePasses {
+public:
+    AdaptivePasses(const RenderSettings& settings, int width, int height);
+
+    bool on() const { return on_; }
+    const std::vector<SampleRange>& passes() const { return passes_; }
+    bool active(int x, int y) const { return !on_ || active_[index(x, y)] != 0; }
+    bool last_pass(size_t k) const { return k + 1 >= passes_.size(); }
+
+    // Camera sample s of pixel (x, y): its filter-weighted radiance and weight, in sample order.
+    void add(int x, int y, int s, const vec3& weighted, float weight);
+    // After pass k (not the last): tests the active pixels at the pass's end and keeps active those
+    // that failed and their neighbours; the sums so far become the next test's first half.
+    void end_pass(size_t k);
+
+private:
+    struct Sums {
+        vec3 whole{0.0f};
+        float whole_weight = 0.0f;
+        vec3 half{0.0f};
+        float half_weight = 0.0f;
+    };
+    size_t index(int x, int y) const { return static_cast<size_t>(y) * static_cast<size_t>(width_) + x; }
+    bool passes_test(const Sums& p) const;
+
+    bool on_;
+    float threshold_;
+    int width_, height_;
+    int first_half_ = 0;  // samples in the first test's first half (min_spp / 2)
+    std::vector<SampleRange> passes_;
+    std::vector<Sums> sums_;
+    std::vector<uint8_t> active_;
+};
+
+}  // namespace md3r
