@@ -1,11 +1,17 @@
 // renderer/cli/cmd_denoise.cpp — `md3render denoise in.exr --out out.exr [--preview out.png]`: the
 // built-in denoiser (renderer/denoise) on a frame rendered with render.denoise = true / --denoise
-// (it needs the half-buffer and feature channels); the output is written atomically.
+// (it needs the half-buffer and feature channels); the output is written atomically. With frame
+// patterns (`'in.####.exr' [--frames 1-48] [--temporal] --out 'dn/out.####.exr'`) it denoises a
+// sequence (denoise_sequence.h).
 #include <iostream>
 
 #include "renderer/cli/command_registry.h"
+#include "renderer/cli/denoise_sequence.h"
 #include "renderer/cli/frame_writer.h"
 #include "renderer/denoise/frame_denoise.h"
+#include "renderer/farm/farm_paths.h"
+#include "renderer/farm/frame_pattern.h"
+#include "renderer/farm/frame_range.h"
 #include "renderer/output/exr_writer.h"
 
 namespace md3r::cli {
@@ -13,12 +19,44 @@ namespace md3r::cli {
 namespace {
 
 struct DenoiseArgs {
-    std::string in, out, preview;
+    std::string in, out, preview, frames;
     int threads = 0;
     float exposure = 0.0f;
+    bool temporal = false;
 };
 
+// The sequence form: every pattern must have a frame number; --frames or the frames on disk.
+int run_sequence(const DenoiseArgs& a) {
+    for (const auto& [name, p] : {std::pair{"--out", &a.out}, std::pair{"--preview", &a.preview}})
+        if (!p->empty() && !pattern_has_frame(*p)) {
+            std::cerr << "md3render denoise: " << name << " '" << *p << "' has no frame number (#### or %04d)\n";
+            return kExitUsage;
+        }
+    SequenceDenoiseJob job;
+    job.in_pattern = a.in;
+    job.out_pattern = a.out;
+    job.preview_pattern = a.preview;
+    job.temporal = a.temporal;
+    job.exposure = a.exposure;
+    job.opt.threads = a.threads;
+    if (!a.frames.empty()) {
+        auto f = parse_frame_spec(a.frames);
+        if (!f) { std::cerr << "md3render denoise: --frames: " << f.error().str() << "\n"; return kExitUsage; }
+        job.frames = *f;
+    } else {
+        job.frames = frames_on_disk(a.in);
+        if (job.frames.empty()) { std::cerr << "md3render denoise: no file matches '" << a.in << "'\n"; return kExitUsage; }
+    }
+    return run_denoise_sequence(job, std::cout, std::cerr);
+}
+
 int run_denoise(const DenoiseArgs& a) {
+    if (pattern_has_frame(a.in)) return run_sequence(a);
+    if (a.temporal || !a.frames.empty()) {
+        std::cerr << "md3render denoise: --temporal and --frames need a frame pattern ('shot.####.exr'), not '" << a.in
+                  << "'\n";
+        return kExitUsage;
+    }
     auto img = read_exr(a.in);
     if (!img) {
         std::cerr << "md3render denoise: " << img.error().str() << "\n";
@@ -47,8 +85,13 @@ int run_denoise(const DenoiseArgs& a) {
 void add_denoise_command(CLI::App& root, std::vector<Command>& out) {
     auto args = std::make_shared<DenoiseArgs>();
     CLI::App* app = root.add_subcommand("denoise", "denoise a frame rendered with --denoise / render.denoise (EXR in, EXR out)");
-    app->add_option("input", args->in, "EXR frame with the half-buffer and feature channels")->required();
-    app->add_option("--out", args->out, "output EXR (R,G,B denoised, noisy.R/G/B the input beauty)")->required();
+    app->add_option("input", args->in, "EXR frame with the half-buffer and feature channels, or a frame pattern "
+                                       "('shot.####.exr') for a sequence")->required();
+    app->add_option("--out", args->out, "output EXR (R,G,B denoised, noisy.R/G/B the input beauty); a pattern for a sequence")
+        ->required();
+    app->add_option("--frames", args->frames, "sequence: the frames to write, e.g. 1-48 (default: every input on disk)");
+    app->add_flag("--temporal", args->temporal,
+                  "sequence: filter each frame with its previous and next frames' buffers (less flicker)");
     app->add_option("--preview", args->preview, "also write a PNG/JPEG preview of the denoised beauty");
     app->add_option("--exposure", args->exposure, "preview exposure in stops")->check(CLI::Range(-20.0f, 20.0f));
     app->add_option("--threads", args->threads, "worker threads (0 = all)")->check(CLI::Range(0, 1024));

@@ -13,6 +13,16 @@ namespace md3r {
 
 using denoise_detail::Plane;
 
+// What prepare_denoise keeps of a frame (denoise.h PreparedDenoiseFrame).
+struct denoise_detail::PreparedInputs {
+    Plane F;                       // prefiltered features (prefiltered_features)
+    Plane div;                     // demodulation divisor
+    Plane c[2];                    // demodulated colour halves
+    Plane var;                     // their per-half variance
+    std::vector<float> color[2];   // the raw colour halves (error blend)
+    std::vector<float> beauty;     // the noisy beauty (may be empty: mean of the halves)
+};
+
 namespace {
 
 Expected<void> check_buffer(const std::vector<float>& v, const char* name, int w, int h, int c,
@@ -113,14 +123,14 @@ Plane divisor_of(const Plane& albedo, const DenoiseOptions& o) {
 // mean((C_0 - C_1)^2) / 4. The blend weights each by the other's error (inverse-error weighting),
 // so where the filter blurs detail that is not noise (emission, features the AOVs lack) the noisy
 // value comes back. Returns t per pixel: output = t * filtered + (1 - t) * noisy.
-std::vector<float> blend_weights(const DenoiseInput& in, const Plane& F0, const Plane& F1, int s, int threads) {
-    const int w = in.width, h = in.height;
+std::vector<float> blend_weights(const std::vector<float> (&color)[2], int w, int h, const Plane& F0, const Plane& F1,
+                                 int s, int threads) {
     std::vector<float> ed(static_cast<size_t>(w) * h), er(ed.size()), t(ed.size());
     for (size_t i = 0; i < ed.size(); ++i) {
         float a = 0.0f, b = 0.0f;
         for (int c = 0; c < 3; ++c) {
             const size_t j = i * 3 + c;
-            const float c0 = in.color[0][j], c1 = in.color[1][j];
+            const float c0 = color[0][j], c1 = color[1][j];
             a += 0.5f * (sq(F0.v[j] - c1) + sq(F1.v[j] - c0));
             b += sq(c0 - c1);
         }
@@ -143,21 +153,8 @@ std::vector<float> blend_weights(const DenoiseInput& in, const Plane& F0, const 
     return t;
 }
 
-}  // namespace
-
-Expected<DenoiseOutput> denoise(const DenoiseInput& in, const DenoiseOptions& opt, const std::string& source) {
-    if (auto r = check_input(in, source); !r) return fail(r.error());
-    const int w = in.width, h = in.height;
-    const size_t n = static_cast<size_t>(w) * h;
-    Plane albedo;
-    const Plane F = prefiltered_features(in, opt, albedo);
-    const Plane div = divisor_of(albedo, opt);
-    Plane c[2];
-    for (int k = 0; k < 2; ++k) {
-        c[k] = plane_of(in.color[k], w, h, 3);
-        for (size_t i = 0; i < n * 3; ++i) c[k].v[i] /= div.v[i];
-    }
-    const Plane var = denoise_detail::half_variance(c[0], c[1], opt.threads);
+// The regression's parameters from the options.
+denoise_detail::RegressionParams regression_params(const DenoiseOptions& opt) {
     denoise_detail::RegressionParams rp;
     rp.r = opt.radius;
     rp.f = opt.patch;
@@ -168,9 +165,91 @@ Expected<DenoiseOutput> denoise(const DenoiseInput& in, const DenoiseOptions& op
     rp.sigma_normal = opt.sigma_normal;
     rp.sigma_depth = opt.sigma_depth;
     rp.sigma_albedo = opt.sigma_albedo;
+    rp.temporal_r = std::clamp(opt.temporal_radius, 0, 64);
+    return rp;
+}
+
+// The neighbours' integer offsets and planes for half k's fit (data: their half k, guide: their
+// half 1 - k, as for the current frame).
+struct NeighbourSet {
+    std::vector<std::vector<int>> offsets;
+    std::vector<denoise_detail::NeighbourPlanes> planes[2];
+};
+
+Expected<NeighbourSet> neighbour_set(const PreparedDenoiseFrame& cur, const std::vector<TemporalNeighbour>& nbs,
+                                     const std::string& source) {
+    NeighbourSet set;
+    const size_t n = static_cast<size_t>(cur.width) * cur.height;
+    const float limit = 2.0f * static_cast<float>(std::max(cur.width, cur.height));
+    set.offsets.reserve(nbs.size());  // stable addresses for the planes below
+    for (size_t j = 0; j < nbs.size(); ++j) {
+        const TemporalNeighbour& nb = nbs[j];
+        const std::string which = "neighbour " + std::to_string(j + 1);
+        if (!nb.frame || !nb.frame->inputs || nb.frame->width != cur.width || nb.frame->height != cur.height)
+            return fail(SourceLoc{source}, "denoise: " + which + " is not a prepared frame of the same size (" +
+                                               std::to_string(cur.width) + "x" + std::to_string(cur.height) + ")");
+        if (nb.offset.size() != 2 * n)
+            return fail(SourceLoc{source}, "denoise: " + which + "'s offsets have " + std::to_string(nb.offset.size()) +
+                                               " values, expected " + std::to_string(2 * n));
+        std::vector<int> off(2 * n);
+        for (size_t i = 0; i < 2 * n; ++i) {
+            if (!std::isfinite(nb.offset[i]))
+                return fail(SourceLoc{source}, "denoise: " + which + "'s offset is not finite at pixel (" +
+                                                   std::to_string(i / 2 % cur.width) + ", " +
+                                                   std::to_string(i / 2 / cur.width) + ")");
+            off[i] = static_cast<int>(std::lround(std::clamp(nb.offset[i], -limit, limit)));
+        }
+        set.offsets.push_back(std::move(off));
+        const denoise_detail::PreparedInputs& p = *nb.frame->inputs;
+        for (int k = 0; k < 2; ++k) set.planes[k].push_back({&p.c[k], &p.c[1 - k], &p.var, &p.F, &set.offsets.back()});
+    }
+    return set;
+}
+
+}  // namespace
+
+Expected<PreparedDenoiseFrame> prepare_denoise(DenoiseInput in, const DenoiseOptions& opt, const std::string& source) {
+    if (auto r = check_input(in, source); !r) return fail(r.error());
+    const int w = in.width, h = in.height;
+    const size_t n = static_cast<size_t>(w) * h;
+    auto p = std::make_shared<denoise_detail::PreparedInputs>();
+    Plane albedo;
+    p->F = prefiltered_features(in, opt, albedo);
+    p->div = divisor_of(albedo, opt);
+    for (int k = 0; k < 2; ++k) {
+        p->c[k] = plane_of(in.color[k], w, h, 3);
+        for (size_t i = 0; i < n * 3; ++i) p->c[k].v[i] /= p->div.v[i];
+    }
+    p->var = denoise_detail::half_variance(p->c[0], p->c[1], opt.threads);
+    for (int k = 0; k < 2; ++k) p->color[k] = std::move(in.color[k]);
+    p->beauty = std::move(in.beauty);
+    PreparedDenoiseFrame out;
+    out.width = w;
+    out.height = h;
+    out.inputs = std::move(p);
+    return out;
+}
+
+Expected<DenoiseOutput> denoise(const DenoiseInput& in, const DenoiseOptions& opt, const std::string& source) {
+    MD3R_TRY(const PreparedDenoiseFrame prepared, prepare_denoise(in, opt, source));
+    return denoise_temporal(prepared, {}, opt, source);
+}
+
+Expected<DenoiseOutput> denoise_temporal(const PreparedDenoiseFrame& current, const std::vector<TemporalNeighbour>& neighbours,
+                                const DenoiseOptions& opt, const std::string& source) {
+    if (!current.inputs) return fail(SourceLoc{source}, "denoise: the current frame was not prepared");
+    MD3R_TRY(const NeighbourSet nbs, neighbour_set(current, neighbours, source));
+    const denoise_detail::PreparedInputs& in = *current.inputs;
+    const int w = current.width, h = current.height;
+    const size_t n = static_cast<size_t>(w) * h;
+    const Plane& F = in.F;
+    const Plane& div = in.div;
+    const Plane* c = in.c;
+    const Plane& var = in.var;
+    const denoise_detail::RegressionParams rp = regression_params(opt);
     // Cross filtering: each half is fitted with weights from the other half's noise.
-    Plane f0 = denoise_detail::regress(c[0], c[1], var, F, rp, opt.threads);
-    Plane f1 = denoise_detail::regress(c[1], c[0], var, F, rp, opt.threads);
+    Plane f0 = denoise_detail::regress(c[0], c[1], var, F, rp, opt.threads, nbs.planes[0]);
+    Plane f1 = denoise_detail::regress(c[1], c[0], var, F, rp, opt.threads, nbs.planes[1]);
     if (opt.second_pass) {  // again, both halves with the same weights, from the first pass's mean
         const Plane g = denoise_detail::mean_of(f0, f1);
         const Plane gvar = denoise_detail::half_variance(f0, f1, opt.threads, 0.5f);
@@ -183,7 +262,7 @@ Expected<DenoiseOutput> denoise(const DenoiseInput& in, const DenoiseOptions& op
     Plane F0 = f0, F1 = f1;  // remodulated
     for (size_t i = 0; i < n * 3; ++i) F0.v[i] *= div.v[i], F1.v[i] *= div.v[i];
     const std::vector<float> t =
-        opt.blend ? blend_weights(in, F0, F1, opt.blend_radius, opt.threads) : std::vector<float>(n, 1.0f);
+        opt.blend ? blend_weights(in.color, w, h, F0, F1, opt.blend_radius, opt.threads) : std::vector<float>(n, 1.0f);
     DenoiseOutput out;
     out.width = w;
     out.height = h;

@@ -12,6 +12,7 @@
 // so the result is bit-identical for any thread count.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,10 @@ struct DenoiseOptions {
     bool blend = true;         // blend with the noisy beauty by the errors estimated from the halves
     int blend_radius = 3;      // box of that estimate: (2s+1)^2
     int threads = 0;           // 0 = all
+    // Temporal filtering (denoise with neighbours): candidates per neighbour frame, (2t+1)^2 around
+    // the motion-reprojected position; the sequence pass uses frames f - temporal_frames .. f + temporal_frames.
+    int temporal_radius = 3;
+    int temporal_frames = 1;
 };
 
 struct DenoiseOutput {
@@ -60,5 +65,39 @@ struct DenoiseOutput {
 // whole 3x3 neighbourhood) are returned unchanged.
 Expected<DenoiseOutput> denoise(const DenoiseInput& in, const DenoiseOptions& opt = {},
                                 const std::string& source = "denoise");
+
+// ---- Temporal filtering (docs/denoiser.md "Animation") ----
+
+namespace denoise_detail {
+struct PreparedInputs;
+}
+
+// A frame's filter inputs (prefiltered features, demodulated halves, their variance, the halves and
+// beauty for the blend), computed once and shared by every output that uses the frame: its own and
+// its neighbours' in a temporal pass. About 30 floats per pixel.
+struct PreparedDenoiseFrame {
+    int width = 0, height = 0;
+    std::shared_ptr<const denoise_detail::PreparedInputs> inputs;
+};
+
+// Checks `in` (as denoise does) and prepares it; the options' feature prefilter and demodulation apply.
+Expected<PreparedDenoiseFrame> prepare_denoise(DenoiseInput in, const DenoiseOptions& opt = {},
+                                        const std::string& source = "denoise");
+
+// A neighbour frame for the temporal filter: its prepared inputs and, for every pixel of the
+// CURRENT frame, the offset (dx, dy) in pixels (+x right, +y DOWN, 2 floats per pixel) from the
+// pixel to where its surface point lies in the neighbour (rounded to the nearest pixel).
+struct TemporalNeighbour {
+    const PreparedDenoiseFrame* frame = nullptr;
+    std::vector<float> offset;
+};
+
+// Denoises `current` with candidates from the neighbours too (the regression window takes
+// (2 temporal_radius + 1)^2 pixels of each around the reprojected position; their weights come from
+// the patch distance to the current frame's guide half and the feature kernel against their
+// features, so occluded or disoccluded candidates get ~0 weight). With no neighbours the result is
+// bit-identical to denoise(). Fails on a neighbour of another size or a non-finite offset.
+Expected<DenoiseOutput> denoise_temporal(const PreparedDenoiseFrame& current, const std::vector<TemporalNeighbour>& neighbours,
+                                const DenoiseOptions& opt = {}, const std::string& source = "denoise");
 
 }  // namespace md3r

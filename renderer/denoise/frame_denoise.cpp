@@ -2,6 +2,7 @@
 #include "renderer/denoise/frame_denoise.h"
 
 #include <chrono>
+#include <utility>
 
 namespace md3r {
 
@@ -69,12 +70,12 @@ Expected<DenoiseInput> denoise_input_of(const FrameImage& img, const std::string
     return in;
 }
 
-Expected<void> denoise_frame(FrameImage& img, const DenoiseOptions& opt, const std::string& source) {
-    const auto t0 = std::chrono::steady_clock::now();
-    auto in = denoise_input_of(img, source);
-    if (!in) return fail(in.error());
-    auto out = denoise(*in, opt, source);
-    if (!out) return fail(out.error());
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// R,G,B := the denoised colour, the noisy beauty kept under noisy.R/G/B; the metadata.
+void store_denoised(FrameImage& img, const DenoiseOutput& out, const std::string& method, Clock::time_point t0) {
     const size_t n = static_cast<size_t>(img.width) * img.height;
     for (int c = 0; c < 3; ++c) {
         OutputChannel* beauty = find_mut(img, kRgb[c]);
@@ -85,11 +86,60 @@ Expected<void> denoise_frame(FrameImage& img, const DenoiseOptions& opt, const s
             img.channels.push_back(std::move(noisy));
             beauty = find_mut(img, kRgb[c]);
         }
-        for (size_t i = 0; i < n; ++i) beauty->data[i] = out->color[i * 3 + c];
+        for (size_t i = 0; i < n; ++i) beauty->data[i] = out.color[i * 3 + c];
     }
-    img.extra["denoiser"] = "cross-filtered first-order regression (docs/decisions/denoiser.md)";
-    img.extra["denoise_seconds"] =
-        std::to_string(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    img.extra["denoiser"] = method;
+    img.extra["denoise_seconds"] = std::to_string(std::chrono::duration<double>(Clock::now() - t0).count());
+}
+
+constexpr const char* kMethod = "cross-filtered first-order regression (docs/decisions/denoiser.md)";
+
+}  // namespace
+
+Expected<void> denoise_frame(FrameImage& img, const DenoiseOptions& opt, const std::string& source) {
+    const auto t0 = Clock::now();
+    auto in = denoise_input_of(img, source);
+    if (!in) return fail(in.error());
+    auto out = denoise(*in, opt, source);
+    if (!out) return fail(out.error());
+    store_denoised(img, *out, kMethod, t0);
+    return {};
+}
+
+const std::vector<std::string>& motion_channels() {
+    static const std::vector<std::string> names = {"forward.u", "forward.v", "backward.u", "backward.v"};
+    return names;
+}
+
+Expected<std::vector<float>> reprojection_offsets(const FrameImage& img, int step, const std::string& source) {
+    const std::string layer = step > 0 ? "forward." : "backward.";
+    const size_t n = static_cast<size_t>(img.width) * img.height;
+    const OutputChannel* u = img.find(layer + "u");
+    const OutputChannel* v = img.find(layer + "v");
+    for (const auto& [ch, name] : {std::pair{u, layer + "u"}, std::pair{v, layer + "v"}}) {
+        if (!ch)
+            return fail(SourceLoc{source}, "missing channel '" + name +
+                                               "' (temporal denoising needs the motion channels: render with --denoise)");
+        if (ch->data.size() != n) return fail(SourceLoc{source}, "channel '" + name + "' has the wrong size");
+    }
+    const float s = static_cast<float>(step > 0 ? step : -step);
+    std::vector<float> off(2 * n);
+    for (size_t i = 0; i < n; ++i) {
+        off[2 * i] = s * u->data[i];
+        off[2 * i + 1] = -s * v->data[i];  // +v up, image y down
+    }
+    return off;
+}
+
+Expected<void> denoise_frame_temporal(FrameImage& img, const PreparedDenoiseFrame& current,
+                                      const std::vector<TemporalNeighbour>& neighbours, const DenoiseOptions& opt,
+                                      const std::string& source) {
+    const auto t0 = Clock::now();
+    auto out = denoise_temporal(current, neighbours, opt, source);
+    if (!out) return fail(out.error());
+    store_denoised(img, *out,
+                   std::string(kMethod) + ", temporal with " + std::to_string(neighbours.size()) + " neighbour frame(s)",
+                   t0);
     return {};
 }
 

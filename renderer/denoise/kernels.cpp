@@ -1,11 +1,10 @@
 // renderer/denoise/kernels.cpp — row-parallel loop, half-buffer variance, NL-means weights and
 // filter, per-pixel weighted first-order regression (see kernels.h).
 #include "renderer/denoise/kernels.h"
+#include "renderer/denoise/weight_math.h"
 
 #include <algorithm>
 #include <array>
-#include <bit>
-#include <cstdint>
 #include <cmath>
 
 #include <tbb/blocked_range.h>
@@ -15,20 +14,6 @@
 namespace md3r::denoise_detail {
 
 namespace {
-
-int clampi(int v, int lo, int hi) { return v < lo ? lo : (v > hi ? hi : v); }
-inline float sq(float v) { return v * v; }
-
-// exp(-x) for x in [0, 10] to ~1e-4 relative: 2^(-x log2 e) as an exponent-bit shift times a
-// degree-4 polynomial of the fraction (the NL-means weights need no more; std::exp is ~5x slower).
-inline float exp_neg(float x) {
-    const float t = -x * 1.44269504f;
-    const float fl = std::floor(t);
-    const float fr = t - fl;  // [0, 1)
-    const float p = 1.0f + fr * (0.69314718f + fr * (0.24022651f + fr * (0.05550411f + fr * 0.00961813f)));
-    const int e = static_cast<int>(fl);  // [-15, 0]
-    return p * std::bit_cast<float>(static_cast<uint32_t>(e + 127) << 23);
-}
 
 constexpr int kMaxFeatures = 9;  // normal, depth, albedo, screen position
 constexpr int kMaxDim = kMaxFeatures + 1;
@@ -180,7 +165,7 @@ void for_weights(const Plane& guide, const Plane& var, int r, int f, float k, in
                     float d = 0.0f;  // vertical box over the patch
                     for (int i = 0; i <= 2 * f; ++i) d += S[static_cast<size_t>(y - y0 + i) * W + x];
                     d *= inv_n;
-                    if (d > 9.2f) continue;  // weight < 1e-4
+                    if (d > kMaxWeightExponent) continue;  // weight < 1e-4
                     visit(x, y, x + dx, qy, exp_neg(std::max(0.0f, d)));
                 }
             }
@@ -259,44 +244,106 @@ void solve_fit(FitAccum& a, int n, float* out) {
 
 }  // namespace
 
+namespace {
+
+// What every candidate of a pixel's fit shares: the regressors' feature channels and the feature
+// kernel's inverse widths.
+struct FitSetup {
+    int ch[kMaxFeatures];
+    int D = 0, n = 1;  // regressors, unknowns (D + 1)
+    float in2 = 0.0f, iz2 = 0.0f, ia2 = 0.0f;
+    bool kernel = false;  // the feature kernel is multiplied in
+};
+
+FitSetup fit_setup(const Plane& F, const RegressionParams& p) {
+    FitSetup s;
+    for (int j = 0; p.first_order && j < F.c && s.D < kMaxFeatures; ++j)
+        if (p.regressors >> j & 1u) s.ch[s.D++] = j;
+    s.n = s.D + 1;
+    s.in2 = 0.5f / (p.sigma_normal * p.sigma_normal);
+    s.iz2 = 0.5f / (p.sigma_depth * p.sigma_depth);
+    s.ia2 = 0.5f / (p.sigma_albedo * p.sigma_albedo);
+    s.kernel = p.feature_weights && F.c >= 7;
+    return s;
+}
+
+// Adds candidate q (features fq, value yq, NL-means weight w) to the normal equations of the pixel
+// with features fp, after the feature kernel (normal, relative depth, albedo).
+inline void add_candidate(FitAccum& a, const FitSetup& s, const float* fp, const float* fq, const float* yq, float w) {
+    if (s.kernel) {
+        const float dn = sq(fp[0] - fq[0]) + sq(fp[1] - fq[1]) + sq(fp[2] - fq[2]);
+        const float dz = sq((fp[3] - fq[3]) / std::max({fp[3], fq[3], 1e-4f}));
+        const float da = sq(fp[4] - fq[4]) + sq(fp[5] - fq[5]) + sq(fp[6] - fq[6]);
+        const float e = dn * s.in2 + dz * s.iz2 + da * s.ia2;
+        if (e > kMaxWeightExponent) return;
+        w *= exp_neg(e);
+    }
+    std::array<double, kMaxDim> xq;
+    xq[0] = 1.0;
+    for (int j = 0; j < s.D; ++j) xq[j + 1] = (fq[s.ch[j]] - fp[s.ch[j]]) * a.scale[j];
+    double* P = a.P.data();
+    for (int i = 0; i < s.n; ++i) {
+        const double wx = w * xq[i];
+        for (int j = 0; j <= i; ++j) *P++ += wx * xq[j];
+        for (int c = 0; c < 3; ++c) a.b[i * 3 + c] += wx * yq[c];
+    }
+    for (int c = 0; c < 3; ++c) a.lo[c] = std::min(a.lo[c], yq[c]), a.hi[c] = std::max(a.hi[c], yq[c]);
+}
+
+// The NL-means patch distance (kernels.h) between pixel (x, y) of (g, v) and pixel (qx, qy) of another
+// frame's (ng, nv), each patch position clamped into its image.
+float cross_frame_distance(const Plane& g, const Plane& v, const Plane& ng, const Plane& nv, int x, int y, int qx,
+                           int qy, int f, float k2) {
+    float sum = 0.0f;
+    for (int ey = -f; ey <= f; ++ey)
+        for (int ex = -f; ex <= f; ++ex) {
+            const int ax = clampi(x + ex, 0, g.w - 1), ay = clampi(y + ey, 0, g.h - 1);
+            const int bx = clampi(qx + ex, 0, g.w - 1), by = clampi(qy + ey, 0, g.h - 1);
+            const float *up = g.at(ax, ay), *uq = ng.at(bx, by), *vp = v.at(ax, ay), *vq = nv.at(bx, by);
+            for (int c = 0; c < g.c; ++c) {
+                const float d = up[c] - uq[c];
+                sum += (d * d - (vp[c] + std::min(vp[c], vq[c]))) / (1e-10f + k2 * (vp[c] + vq[c]));
+            }
+        }
+    return sum / static_cast<float>((2 * f + 1) * (2 * f + 1) * g.c);
+}
+
+// Adds the candidates of one neighbour frame: its (2 temporal_r + 1)^2 pixels around the
+// reprojected position of (x, y), in row order, those inside the image.
+void add_neighbour_candidates(FitAccum& a, const FitSetup& s, const Plane& guide, const Plane& var, const Plane& F,
+                              const NeighbourPlanes& nb, const RegressionParams& p, int x, int y) {
+    const size_t i = static_cast<size_t>(y) * guide.w + x;
+    const int cx = x + (*nb.offset)[2 * i], cy = y + (*nb.offset)[2 * i + 1], t = p.temporal_r;
+    const float k2 = p.k * p.k;
+    const float* fp = F.at(x, y);
+    for (int qy = std::max(0, cy - t); qy <= std::min(guide.h - 1, cy + t); ++qy)
+        for (int qx = std::max(0, cx - t); qx <= std::min(guide.w - 1, cx + t); ++qx) {
+            const float d = cross_frame_distance(guide, var, *nb.guide, *nb.var, x, y, qx, qy, p.f, k2);
+            if (d > kMaxWeightExponent) continue;
+            add_candidate(a, s, fp, nb.F->at(qx, qy), nb.y->at(qx, qy), exp_neg(std::max(0.0f, d)));
+        }
+}
+
+}  // namespace
+
 Plane regress(const Plane& y, const Plane& guide, const Plane& var, const Plane& F, const RegressionParams& p,
-              int threads) {
+              int threads, const std::vector<NeighbourPlanes>& neighbours) {
     Plane out(y.w, y.h, y.c);
-    int ch[kMaxFeatures], D = 0;  // the regressors' feature channels
-    for (int j = 0; p.first_order && j < F.c && D < kMaxFeatures; ++j)
-        if (p.regressors >> j & 1u) ch[D++] = j;
-    const int n = D + 1;
-    const float in2 = 0.5f / (p.sigma_normal * p.sigma_normal), iz2 = 0.5f / (p.sigma_depth * p.sigma_depth),
-                ia2 = 0.5f / (p.sigma_albedo * p.sigma_albedo);
+    const FitSetup s = fit_setup(F, p);
     parallel_blocks(y.h, threads, [&](int y0, int y1) {
         std::vector<FitAccum> acc(static_cast<size_t>(y1 - y0) * y.w);
         for (int yy = y0; yy < y1; ++yy)
             for (int x = 0; x < y.w; ++x)
-                feature_scales(F, ch, D, x, yy, p.r, acc[static_cast<size_t>(yy - y0) * y.w + x]);
+                feature_scales(F, s.ch, s.D, x, yy, p.r, acc[static_cast<size_t>(yy - y0) * y.w + x]);
         for_weights(guide, var, p.r, p.f, p.k, y0, y1, [&](int x, int yy, int qx, int qy, float w) {
-            FitAccum& a = acc[static_cast<size_t>(yy - y0) * y.w + x];
-            const float *fp = F.at(x, yy), *fq = F.at(qx, qy), *yq = y.at(qx, qy);
-            if (p.feature_weights && F.c >= 7) {
-                const float dn = sq(fp[0] - fq[0]) + sq(fp[1] - fq[1]) + sq(fp[2] - fq[2]);
-                const float dz = sq((fp[3] - fq[3]) / std::max({fp[3], fq[3], 1e-4f}));
-                const float da = sq(fp[4] - fq[4]) + sq(fp[5] - fq[5]) + sq(fp[6] - fq[6]);
-                const float e = dn * in2 + dz * iz2 + da * ia2;
-                if (e > 9.2f) return;
-                w *= exp_neg(e);
-            }
-            std::array<double, kMaxDim> xq;
-            xq[0] = 1.0;
-            for (int j = 0; j < D; ++j) xq[j + 1] = (fq[ch[j]] - fp[ch[j]]) * a.scale[j];
-            double* P = a.P.data();
-            for (int i = 0; i < n; ++i) {
-                const double wx = w * xq[i];
-                for (int j = 0; j <= i; ++j) *P++ += wx * xq[j];
-                for (int c = 0; c < 3; ++c) a.b[i * 3 + c] += wx * yq[c];
-            }
-            for (int c = 0; c < 3; ++c) a.lo[c] = std::min(a.lo[c], yq[c]), a.hi[c] = std::max(a.hi[c], yq[c]);
+            add_candidate(acc[static_cast<size_t>(yy - y0) * y.w + x], s, F.at(x, yy), F.at(qx, qy), y.at(qx, qy), w);
         });
         for (int yy = y0; yy < y1; ++yy)
-            for (int x = 0; x < y.w; ++x) solve_fit(acc[static_cast<size_t>(yy - y0) * y.w + x], n, out.at(x, yy));
+            for (int x = 0; x < y.w; ++x) {
+                FitAccum& a = acc[static_cast<size_t>(yy - y0) * y.w + x];
+                for (const NeighbourPlanes& nb : neighbours) add_neighbour_candidates(a, s, guide, var, F, nb, p, x, yy);
+                solve_fit(a, s.n, out.at(x, yy));
+            }
     });
     return out;
 }

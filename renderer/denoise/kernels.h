@@ -50,12 +50,28 @@ struct RegressionParams {
     // albedo rgb, ...): exp(-|dn|^2 / 2 sn^2 - rel_dz^2 / 2 sz^2 - |da|^2 / 2 sa^2), rel_dz = |dz| / max(z).
     float sigma_normal = 0.25f, sigma_depth = 0.05f, sigma_albedo = 0.1f;
     bool feature_weights = true;
+    int temporal_r = 3;  // window around the reprojected position in each neighbour frame: (2t+1)^2
+};
+
+// A neighbour frame's candidates for regress (temporal filtering): its data and guide planes,
+// variance and features (same size and layout as the current frame's) and, per pixel of the
+// current frame, the integer offset (dx, dy; y down) to the reprojected position in it.
+struct NeighbourPlanes {
+    const Plane* y = nullptr;
+    const Plane* guide = nullptr;
+    const Plane* var = nullptr;
+    const Plane* F = nullptr;
+    const std::vector<int>* offset = nullptr;  // 2 per pixel
 };
 
 // Per pixel: weights from (guide, var) over the window times the feature kernel; fits y ~ beta0 + beta . (F_q - F_p) by
 // weighted least squares (features scaled to the window's range, small ridge) and returns beta0.
 // Falls back to the weighted mean when the normal equations are not positive definite.
+// With neighbours, each pixel's window also takes the (2 temporal_r + 1)^2 candidates of every
+// neighbour frame around its reprojected position (after the pixel's own frame's, in the order
+// given): NL-means weight between the current guide's patch and the neighbour guide's patch, times
+// the feature kernel against the neighbour's features (which rejects occluded / disoccluded ones).
 Plane regress(const Plane& y, const Plane& guide, const Plane& var, const Plane& features,
-              const RegressionParams& p, int threads);
+              const RegressionParams& p, int threads, const std::vector<NeighbourPlanes>& neighbours = {});
 
 }  // namespace md3r::denoise_detail

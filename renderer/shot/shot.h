@@ -56,7 +56,8 @@ Expected<PreparedFrame> prepare_frame(Shot& shot, int frame);
 Expected<FrameImage> render_shot_frame(Shot& shot, int frame, RenderProgress* progress, RenderStats* stats);
 
 // Keeps only the channels the scene asked for (beauty always; other channels such as noisy.* and
-// half*.* always; with `denoised` also albedo, N and Z, the denoiser's features).
+// half*.* always; with `denoised` also albedo, N and Z, the denoiser's features, and the motion
+// forward.*/backward.* the temporal pass reprojects with).
 void select_aovs(const SceneOutput& out, FrameImage& image, bool denoised = false);
 
 }  // namespace md3r

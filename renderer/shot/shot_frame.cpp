@@ -75,8 +75,10 @@ Expected<FrameImage> render_shot_frame(Shot& shot, int frame, RenderProgress* pr
 void select_aovs(const SceneOutput& out, FrameImage& image, bool denoised) {
     auto wanted = [&](const std::string& name) {
         if (name == "R" || name == "G" || name == "B" || name == "A") return true;
-        // A denoised frame keeps the features the denoiser used, so `md3render denoise` can redo it.
+        // A denoised frame keeps the features the denoiser used, so `md3render denoise` can redo it,
+        // and the motion (0 when nothing moves), so `md3render denoise --temporal` can reproject.
         if (denoised && (name.rfind("albedo.", 0) == 0 || name.rfind("N.", 0) == 0 || name == "Z")) return true;
+        if (denoised && (name.rfind("forward.", 0) == 0 || name.rfind("backward.", 0) == 0)) return true;
         auto has = [&](SceneAov a) { return std::find(out.aovs.begin(), out.aovs.end(), a) != out.aovs.end(); };
         if (name.rfind("albedo.", 0) == 0) return has(SceneAov::Albedo);
         if (name.rfind("N.", 0) == 0) return has(SceneAov::Normal);

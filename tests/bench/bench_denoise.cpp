@@ -6,8 +6,12 @@
 // differences) of both over the non-character pixels. Further lines split the character and the
 // rest into edges (partial reference coverage A, or a 4-neighbour on the other side of the
 // character mask: silhouettes, the horizon) and interior, and give the noise the two halves
-// predict for the noisy beauty (|half0 - half1| / 2) per region.
-//   bench_denoise REF.exr FRAME.exr... [--radius R] [--patch F] [--k K] [--albedo-feature]
+// predict for the noisy beauty (|half0 - half1| / 2) per region. With --temporal the frames are a
+// sequence and each is denoised with its previous and next ones in the list (reprojected with their
+// forward/backward channels; zero motion when a frame has none, as a static shot rendered before
+// the frames kept them); the wall/CPU seconds are then the temporal denoise alone (its frame's
+// preparation, done once per frame, is printed on its own line).
+//   bench_denoise REF.exr FRAME.exr... [--temporal] [--temporal-radius T] [--radius R] [--patch F] [--k K] [--albedo-feature]
 //                 [--position] [--second-pass] [--second-k K] [--no-regression] [--no-demod]
 //                 [--no-feature-weights] [--no-blend] [--threads N] ...
 #include <chrono>
@@ -115,10 +119,25 @@ void print_frame(const std::string& name, const Region raw[7], const Region den[
                 halves[4].rms() / 2);
 }
 
+// Frame f of the sequence denoised with its list neighbours f - 1 and f + 1 (those that exist).
+Expected<void> denoise_temporally(std::vector<FrameImage>& frames, const std::vector<PreparedDenoiseFrame>& prepared, size_t f,
+                                  const DenoiseOptions& opt, const std::string& name) {
+    std::vector<TemporalNeighbour> nbs;
+    for (int step : {-1, 1}) {
+        const long g = static_cast<long>(f) + step;
+        if (g < 0 || g >= static_cast<long>(frames.size())) continue;
+        auto off = reprojection_offsets(frames[f], step, name);
+        std::vector<float> zero(2 * static_cast<size_t>(frames[f].width) * frames[f].height, 0.0f);
+        nbs.push_back({&prepared[g], off ? std::move(*off) : std::move(zero)});
+    }
+    return denoise_frame_temporal(frames[f], prepared[f], nbs, opt, name);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     DenoiseOptions opt;
+    bool temporal = false;
     std::vector<std::string> files;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -141,6 +160,8 @@ int main(int argc, char** argv) {
         else if (a == "--sz") opt.sigma_depth = std::stof(next());
         else if (a == "--sa") opt.sigma_albedo = std::stof(next());
         else if (a == "--threads") opt.threads = std::stoi(next());
+        else if (a == "--temporal") temporal = true;
+        else if (a == "--temporal-radius") opt.temporal_radius = std::stoi(next());
         else files.push_back(a);
     }
     if (files.size() < 2) {
@@ -150,12 +171,28 @@ int main(int argc, char** argv) {
     const FrameImage ref = load(files[0]);
     const std::vector<bool> character = character_mask(ref), edge = edge_mask(ref, character);
     std::vector<FrameImage> frames;
+    for (size_t f = 1; f < files.size(); ++f) frames.push_back(load(files[f]));
+    std::vector<PreparedDenoiseFrame> prepared(temporal ? frames.size() : 0);
+    for (size_t f = 0; f < prepared.size(); ++f) {
+        const std::clock_t c0 = std::clock();
+        auto in = denoise_input_of(frames[f], files[f + 1]);
+        auto p = in ? prepare_denoise(std::move(*in), opt, files[f + 1]) : Expected<PreparedDenoiseFrame>(fail(in.error()));
+        if (!p) {
+            std::fprintf(stderr, "%s\n", p.error().str().c_str());
+            return 2;
+        }
+        prepared[f] = std::move(*p);
+        std::printf("prepared %s in %.3f cpu_s\n", files[f + 1].c_str(),
+                    static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
+    }
     std::printf("frame  raw(all char rest)  denoised(all char rest)  ratio(all char rest)  wall_s cpu_s\n");
-    for (size_t f = 1; f < files.size(); ++f) {
-        FrameImage img = load(files[f]);
+    for (size_t f = 0; f < frames.size(); ++f) {
+        FrameImage& img = frames[f];
         const auto t0 = std::chrono::steady_clock::now();
         const std::clock_t c0 = std::clock();
-        if (auto r = denoise_frame(img, opt, files[f]); !r) {
+        if (auto r = temporal ? denoise_temporally(frames, prepared, f, opt, files[f + 1])
+                              : denoise_frame(img, opt, files[f + 1]);
+            !r) {
             std::fprintf(stderr, "%s\n", r.error().str().c_str());
             return 2;
         }
@@ -166,8 +203,7 @@ int main(int argc, char** argv) {
         compare(img, "", ref, "", character, den, &edge);
         Region halves[7];  // (half0 - half1) / 2: the noise the halves predict for the noisy beauty
         compare(img, "half0.", img, "half1.", character, halves, &edge);
-        print_frame(files[f], raw, den, halves, wall, cpu);
-        frames.push_back(std::move(img));
+        print_frame(files[f + 1], raw, den, halves, wall, cpu);
     }
     if (frames.size() > 1) {
         Region raw[7], den[7];
