@@ -57,7 +57,7 @@ TEST(CliDenoiseSequence, MissingMiddleFrameAndRangeEnds) {
         << r.err;
     EXPECT_NE(r.out.find("(frame 1, 1 neighbour frame(s): frame 0 not on disk"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("(frame 2, 1 neighbour frame(s): frame 3 not on disk"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("(frame 4, 1 neighbour frame(s): frame 3 not on disk, frame 5 not on disk"),
+    EXPECT_NE(r.out.find("(frame 4, 0 neighbour frame(s): frame 3 not on disk, frame 5 not on disk"),
               std::string::npos) << r.out;
     EXPECT_NE(r.out.find("denoised 3 frame(s) (temporal), 1 missing"), std::string::npos) << r.out;
     const std::vector<float> d2 = channel(dir / "dn" / "seq.0002.exr", "R");
