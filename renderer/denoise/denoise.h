@@ -49,9 +49,10 @@ struct DenoiseOptions {
     bool blend = true;         // blend with the noisy beauty by the errors estimated from the halves
     int blend_radius = 3;      // box of that estimate: (2s+1)^2
     int threads = 0;           // 0 = all
-    // Temporal filtering (denoise with neighbours): candidates per neighbour frame, (2t+1)^2 around
-    // the motion-reprojected position; the sequence pass uses frames f - temporal_frames .. f + temporal_frames.
-    int temporal_radius = 3;
+    // Temporal filtering (denoise_temporal): candidates per neighbour frame, (2t+1)^2 around the
+    // motion-reprojected position (measured on bench-still: 1 flickers 15 % more, 3 10 % less for
+    // 1.3x the cost of 2); the sequence pass uses frames f - temporal_frames .. f + temporal_frames.
+    int temporal_radius = 2;
     int temporal_frames = 1;
 };
 

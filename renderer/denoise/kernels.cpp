@@ -290,20 +290,64 @@ inline void add_candidate(FitAccum& a, const FitSetup& s, const float* fp, const
     for (int c = 0; c < 3; ++c) a.lo[c] = std::min(a.lo[c], yq[c]), a.hi[c] = std::max(a.hi[c], yq[c]);
 }
 
-// The NL-means patch distance (kernels.h) between pixel (x, y) of (g, v) and pixel (qx, qy) of another
-// frame's (ng, nv), each patch position clamped into its image.
-float cross_frame_distance(const Plane& g, const Plane& v, const Plane& ng, const Plane& nv, int x, int y, int qx,
-                           int qy, int f, float k2) {
+// The distance term of one pixel pair: pixel a of (g, v) against pixel b of another frame's (ng, nv),
+// summed over the channels (the patch distance of kernels.h is the mean of these over the patch).
+inline float pair_term(const Plane& g, const Plane& v, const Plane& ng, const Plane& nv, int ax, int ay, int bx, int by,
+                       float k2) {
+    const float *up = g.at(ax, ay), *uq = ng.at(bx, by), *vp = v.at(ax, ay), *vq = nv.at(bx, by);
+    float t = 0.0f;
+    for (int c = 0; c < g.c; ++c) {
+        const float d = up[c] - uq[c];
+        t += (d * d - (vp[c] + std::min(vp[c], vq[c]))) / (1e-10f + k2 * (vp[c] + vq[c]));
+    }
+    return t;
+}
+
+// One neighbour's pair terms for a block of rows: for every pixel a of rows [r0, r1) and window
+// offset j, term(a, a + offset(a) + d_j), so that a pixel whose patch has the same offset everywhere
+// (locally uniform motion, the common case) sums cached terms instead of recomputing them; NaN where
+// that position is outside the image (the patch is then computed directly, clamped).
+struct NeighbourTerms {
+    int r0 = 0, r1 = 0, t = 0, K = 1;
+    std::vector<float> T;
+    NeighbourTerms(const Plane& g, const Plane& v, const NeighbourPlanes& nb, int r0_, int r1_, int t_, float k2)
+        : r0(r0_), r1(r1_), t(t_), K((2 * t_ + 1) * (2 * t_ + 1)), T(static_cast<size_t>(r1_ - r0_) * g.w * K) {
+        for (int ay = r0; ay < r1; ++ay)
+            for (int ax = 0; ax < g.w; ++ax) {
+                const size_t i = static_cast<size_t>(ay) * g.w + ax;
+                const int cx = ax + (*nb.offset)[2 * i], cy = ay + (*nb.offset)[2 * i + 1];
+                float* out = &T[(static_cast<size_t>(ay - r0) * g.w + ax) * K];
+                for (int dy = -t, j = 0; dy <= t; ++dy)
+                    for (int dx = -t; dx <= t; ++dx, ++j) {
+                        const int bx = cx + dx, by = cy + dy;
+                        out[j] = bx < 0 || by < 0 || bx >= g.w || by >= g.h ? std::nanf("")
+                                                                            : pair_term(g, v, *nb.guide, *nb.var, ax, ay, bx, by, k2);
+                    }
+            }
+    }
+};
+
+// The NL-means patch distance between pixel (x, y) and candidate (qx, qy) = (x, y) + offset(x, y) +
+// d_j of the neighbour: the patch's pair terms (cached when the patch position lies inside the image,
+// has the same offset and its partner is inside; else computed with clamped positions), in a fixed order.
+float cross_frame_distance(const Plane& g, const Plane& v, const NeighbourPlanes& nb, const NeighbourTerms& cache,
+                           int x, int y, int qx, int qy, int j, int f, float k2) {
+    const std::vector<int>& off = *nb.offset;
+    const size_t ip = static_cast<size_t>(y) * g.w + x;
     float sum = 0.0f;
     for (int ey = -f; ey <= f; ++ey)
         for (int ex = -f; ex <= f; ++ex) {
-            const int ax = clampi(x + ex, 0, g.w - 1), ay = clampi(y + ey, 0, g.h - 1);
-            const int bx = clampi(qx + ex, 0, g.w - 1), by = clampi(qy + ey, 0, g.h - 1);
-            const float *up = g.at(ax, ay), *uq = ng.at(bx, by), *vp = v.at(ax, ay), *vq = nv.at(bx, by);
-            for (int c = 0; c < g.c; ++c) {
-                const float d = up[c] - uq[c];
-                sum += (d * d - (vp[c] + std::min(vp[c], vq[c]))) / (1e-10f + k2 * (vp[c] + vq[c]));
+            const int ax = x + ex, ay = y + ey;
+            float t = std::nanf("");
+            if (ax >= 0 && ay >= 0 && ax < g.w && ay < g.h && ay >= cache.r0 && ay < cache.r1) {
+                const size_t ia = static_cast<size_t>(ay) * g.w + ax;
+                if (off[2 * ia] == off[2 * ip] && off[2 * ia + 1] == off[2 * ip + 1])
+                    t = cache.T[(static_cast<size_t>(ay - cache.r0) * g.w + ax) * cache.K + j];
             }
+            if (std::isnan(t))
+                t = pair_term(g, v, *nb.guide, *nb.var, clampi(ax, 0, g.w - 1), clampi(ay, 0, g.h - 1),
+                              clampi(qx + ex, 0, g.w - 1), clampi(qy + ey, 0, g.h - 1), k2);
+            sum += t;
         }
     return sum / static_cast<float>((2 * f + 1) * (2 * f + 1) * g.c);
 }
@@ -311,14 +355,17 @@ float cross_frame_distance(const Plane& g, const Plane& v, const Plane& ng, cons
 // Adds the candidates of one neighbour frame: its (2 temporal_r + 1)^2 pixels around the
 // reprojected position of (x, y), in row order, those inside the image.
 void add_neighbour_candidates(FitAccum& a, const FitSetup& s, const Plane& guide, const Plane& var, const Plane& F,
-                              const NeighbourPlanes& nb, const RegressionParams& p, int x, int y) {
+                              const NeighbourPlanes& nb, const NeighbourTerms& cache, const RegressionParams& p, int x,
+                              int y) {
     const size_t i = static_cast<size_t>(y) * guide.w + x;
     const int cx = x + (*nb.offset)[2 * i], cy = y + (*nb.offset)[2 * i + 1], t = p.temporal_r;
     const float k2 = p.k * p.k;
     const float* fp = F.at(x, y);
-    for (int qy = std::max(0, cy - t); qy <= std::min(guide.h - 1, cy + t); ++qy)
-        for (int qx = std::max(0, cx - t); qx <= std::min(guide.w - 1, cx + t); ++qx) {
-            const float d = cross_frame_distance(guide, var, *nb.guide, *nb.var, x, y, qx, qy, p.f, k2);
+    for (int dy = -t, j = 0; dy <= t; ++dy)
+        for (int dx = -t; dx <= t; ++dx, ++j) {
+            const int qx = cx + dx, qy = cy + dy;
+            if (qx < 0 || qy < 0 || qx >= guide.w || qy >= guide.h) continue;
+            const float d = cross_frame_distance(guide, var, nb, cache, x, y, qx, qy, j, p.f, k2);
             if (d > kMaxWeightExponent) continue;
             add_candidate(a, s, fp, nb.F->at(qx, qy), nb.y->at(qx, qy), exp_neg(std::max(0.0f, d)));
         }
@@ -338,10 +385,15 @@ Plane regress(const Plane& y, const Plane& guide, const Plane& var, const Plane&
         for_weights(guide, var, p.r, p.f, p.k, y0, y1, [&](int x, int yy, int qx, int qy, float w) {
             add_candidate(acc[static_cast<size_t>(yy - y0) * y.w + x], s, F.at(x, yy), F.at(qx, qy), y.at(qx, qy), w);
         });
+        std::vector<NeighbourTerms> caches;  // pair terms of the block's rows and their patch margin
+        const float k2 = p.k * p.k;
+        for (const NeighbourPlanes& nb : neighbours)
+            caches.emplace_back(guide, var, nb, std::max(0, y0 - p.f), std::min(y.h, y1 + p.f), p.temporal_r, k2);
         for (int yy = y0; yy < y1; ++yy)
             for (int x = 0; x < y.w; ++x) {
                 FitAccum& a = acc[static_cast<size_t>(yy - y0) * y.w + x];
-                for (const NeighbourPlanes& nb : neighbours) add_neighbour_candidates(a, s, guide, var, F, nb, p, x, yy);
+                for (size_t j = 0; j < neighbours.size(); ++j)
+                    add_neighbour_candidates(a, s, guide, var, F, neighbours[j], caches[j], p, x, yy);
                 solve_fit(a, s.n, out.at(x, yy));
             }
     });

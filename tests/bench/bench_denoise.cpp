@@ -10,8 +10,9 @@
 // sequence and each is denoised with its previous and next ones in the list (reprojected with their
 // forward/backward channels; zero motion when a frame has none, as a static shot rendered before
 // the frames kept them); the wall/CPU seconds are then the temporal denoise alone (its frame's
-// preparation, done once per frame, is printed on its own line).
-//   bench_denoise REF.exr FRAME.exr... [--temporal] [--temporal-radius T] [--radius R] [--patch F] [--k K] [--albedo-feature]
+// preparation, done once per frame, is printed on its own line); --zero-motion ignores the motion
+// channels (the neighbours deliberately mis-registered on a moving shot).
+//   bench_denoise REF.exr FRAME.exr... [--temporal] [--temporal-radius T] [--zero-motion] [--radius R] [--patch F] [--k K] [--albedo-feature]
 //                 [--position] [--second-pass] [--second-k K] [--no-regression] [--no-demod]
 //                 [--no-feature-weights] [--no-blend] [--threads N] ...
 #include <chrono>
@@ -119,6 +120,8 @@ void print_frame(const std::string& name, const Region raw[7], const Region den[
                 halves[4].rms() / 2);
 }
 
+bool g_zero_motion = false;  // --zero-motion: the neighbours deliberately mis-registered
+
 // Frame f of the sequence denoised with its list neighbours f - 1 and f + 1 (those that exist).
 Expected<void> denoise_temporally(std::vector<FrameImage>& frames, const std::vector<PreparedDenoiseFrame>& prepared, size_t f,
                                   const DenoiseOptions& opt, const std::string& name) {
@@ -128,7 +131,7 @@ Expected<void> denoise_temporally(std::vector<FrameImage>& frames, const std::ve
         if (g < 0 || g >= static_cast<long>(frames.size())) continue;
         auto off = reprojection_offsets(frames[f], step, name);
         std::vector<float> zero(2 * static_cast<size_t>(frames[f].width) * frames[f].height, 0.0f);
-        nbs.push_back({&prepared[g], off ? std::move(*off) : std::move(zero)});
+        nbs.push_back({&prepared[g], off && !g_zero_motion ? std::move(*off) : std::move(zero)});
     }
     return denoise_frame_temporal(frames[f], prepared[f], nbs, opt, name);
 }
@@ -139,6 +142,7 @@ int main(int argc, char** argv) {
     DenoiseOptions opt;
     bool temporal = false;
     std::vector<std::string> files;
+    bool& zero_motion = g_zero_motion;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         auto next = [&] { return i + 1 < argc ? std::string(argv[++i]) : std::string("0"); };
@@ -162,6 +166,7 @@ int main(int argc, char** argv) {
         else if (a == "--threads") opt.threads = std::stoi(next());
         else if (a == "--temporal") temporal = true;
         else if (a == "--temporal-radius") opt.temporal_radius = std::stoi(next());
+        else if (a == "--zero-motion") zero_motion = true;
         else files.push_back(a);
     }
     if (files.size() < 2) {

@@ -124,8 +124,8 @@ TEST(DenoiseTemporal, StaticSequenceCutsTheNoiseFurtherThanSpatial) {
     const double sp = rmse(spatial(s.f[1]), s.f[1].truth, 64), tp = rmse(temporal(s, 0.0f), s.f[1].truth, 64);
     std::cout << "static flat field: raw " << raw << " spatial " << sp << " temporal " << tp << " (" << sp / tp
               << "x)\n";
-    // Measured 1.30x (the window grows from 81 to 81 + 2 x 49 candidates: at most 1.49x).
-    EXPECT_LT(tp, sp / 1.2) << "spatial " << sp << " temporal " << tp;
+    // Measured 1.18x (the window grows from 81 to 81 + 2 x 25 candidates: at most 1.27x).
+    EXPECT_LT(tp, sp / 1.12) << "spatial " << sp << " temporal " << tp;
 }
 
 TEST(DenoiseTemporal, WithoutNeighboursItIsTheSpatialDenoiser) {
@@ -149,9 +149,9 @@ TEST(DenoiseTemporal, MovingEdgeSurvivesWithCorrectMotion) {
     const double sp_flat = rmse(spatial(s.f[1]), truth, 64, 4, 22), tp_flat = rmse(temporal(s, 3.0f), truth, 64, 4, 22);
     std::cout << "moving edge, edge columns: spatial " << sp << " temporal " << tp << "; flat: spatial " << sp_flat
               << " temporal " << tp_flat << "\n";
-    // Measured: edge 0.66x spatial's error, flat part 0.75x.
-    EXPECT_LT(tp, sp * 1.0) << "the edge must not get worse";
-    EXPECT_LT(tp_flat, sp_flat / 1.2) << "away from the edge the neighbours must help";
+    // Measured: edge 0.72x spatial's error, flat part 0.82x.
+    EXPECT_LT(tp, sp * 0.85) << "the edge must not get worse";
+    EXPECT_LT(tp_flat, sp_flat / 1.12) << "away from the edge the neighbours must help";
 }
 
 TEST(DenoiseTemporal, MisregisteredNeighboursDoNotSmearTheEdge) {
@@ -161,7 +161,8 @@ TEST(DenoiseTemporal, MisregisteredNeighboursDoNotSmearTheEdge) {
     // Without the patch distance the zeroed motion would put 3 columns of the other side into each
     // window: an error of ~0.6 * (share of those weights) on them.
     std::cout << "moving edge, motion zeroed: spatial " << sp << " temporal " << wrong << "\n";
-    // Measured 0.65x spatial's error: the patch distance keeps the other side's candidates out.
+    // Measured 0.95x spatial's error: the patch distance keeps the other side's candidates out
+    // (with the patch distance left out of the neighbours' weights it is 2.9x).
     EXPECT_LT(wrong, sp * 1.1) << "spatial " << sp << " mis-registered temporal " << wrong;
 }
 
