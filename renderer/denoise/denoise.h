@@ -50,9 +50,9 @@ struct DenoiseOptions {
     int blend_radius = 3;      // box of that estimate: (2s+1)^2
     int threads = 0;           // 0 = all
     // Temporal filtering (denoise_temporal): candidates per neighbour frame, (2t+1)^2 around the
-    // motion-reprojected position (measured on bench-still: 1 flickers 15 % more, 3 10 % less for
-    // 1.3x the cost of 2); the sequence pass uses frames f - temporal_frames .. f + temporal_frames.
-    int temporal_radius = 2;
+    // motion-reprojected position. Measured on bench-still (docs/decisions/denoiser.md): 1 meets the
+    // flicker target within the cost target; 2 flickers 13 % less for 1.4x the cost of 1.
+    int temporal_radius = 1;
     int temporal_frames = 1;
 };
 

@@ -50,7 +50,7 @@ struct RegressionParams {
     // albedo rgb, ...): exp(-|dn|^2 / 2 sn^2 - rel_dz^2 / 2 sz^2 - |da|^2 / 2 sa^2), rel_dz = |dz| / max(z).
     float sigma_normal = 0.25f, sigma_depth = 0.05f, sigma_albedo = 0.1f;
     bool feature_weights = true;
-    int temporal_r = 2;  // window around the reprojected position in each neighbour frame: (2t+1)^2
+    int temporal_r = 1;  // window around the reprojected position in each neighbour frame: (2t+1)^2
 };
 
 // A neighbour frame's candidates for regress (temporal filtering): its data and guide planes,

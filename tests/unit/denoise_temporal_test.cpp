@@ -121,11 +121,16 @@ bool all_finite(const std::vector<float>& v) {
 TEST(DenoiseTemporal, StaticSequenceCutsTheNoiseFurtherThanSpatial) {
     const Triple s = triple([](int t) { return make(64, 48, [](int, int) { return 0.5f; }, 0.1f, 11 + t); });
     const double raw = rmse(s.f[1].in.color[0], s.f[1].truth, 64) / std::sqrt(2.0);
-    const double sp = rmse(spatial(s.f[1]), s.f[1].truth, 64), tp = rmse(temporal(s, 0.0f), s.f[1].truth, 64);
+    DenoiseOptions wide;
+    wide.temporal_radius = 2;
+    const double sp = rmse(spatial(s.f[1]), s.f[1].truth, 64), tp = rmse(temporal(s, 0.0f), s.f[1].truth, 64),
+                 tp2 = rmse(temporal(s, 0.0f, wide), s.f[1].truth, 64);
     std::cout << "static flat field: raw " << raw << " spatial " << sp << " temporal " << tp << " (" << sp / tp
-              << "x)\n";
-    // Measured 1.18x (the window grows from 81 to 81 + 2 x 25 candidates: at most 1.27x).
-    EXPECT_LT(tp, sp / 1.12) << "spatial " << sp << " temporal " << tp;
+              << "x), with a 5x5 temporal window " << tp2 << " (" << sp / tp2 << "x)\n";
+    // Measured 1.08x with the default 3x3 window per neighbour (81 + 2 x 9 candidates: at most
+    // 1.11x) and 1.18x with 5x5 (81 + 2 x 25: at most 1.27x).
+    EXPECT_LT(tp, sp / 1.04) << "spatial " << sp << " temporal " << tp;
+    EXPECT_LT(tp2, sp / 1.12) << "spatial " << sp << " temporal, 5x5 " << tp2;
 }
 
 TEST(DenoiseTemporal, WithoutNeighboursItIsTheSpatialDenoiser) {
@@ -149,9 +154,9 @@ TEST(DenoiseTemporal, MovingEdgeSurvivesWithCorrectMotion) {
     const double sp_flat = rmse(spatial(s.f[1]), truth, 64, 4, 22), tp_flat = rmse(temporal(s, 3.0f), truth, 64, 4, 22);
     std::cout << "moving edge, edge columns: spatial " << sp << " temporal " << tp << "; flat: spatial " << sp_flat
               << " temporal " << tp_flat << "\n";
-    // Measured: edge 0.72x spatial's error, flat part 0.82x.
-    EXPECT_LT(tp, sp * 0.85) << "the edge must not get worse";
-    EXPECT_LT(tp_flat, sp_flat / 1.12) << "away from the edge the neighbours must help";
+    // Measured: edge 0.81x spatial's error, flat part 0.92x.
+    EXPECT_LT(tp, sp * 0.9) << "the edge must not get worse";
+    EXPECT_LT(tp_flat, sp_flat / 1.05) << "away from the edge the neighbours must help";
 }
 
 TEST(DenoiseTemporal, MisregisteredNeighboursDoNotSmearTheEdge) {
@@ -161,8 +166,8 @@ TEST(DenoiseTemporal, MisregisteredNeighboursDoNotSmearTheEdge) {
     // Without the patch distance the zeroed motion would put 3 columns of the other side into each
     // window: an error of ~0.6 * (share of those weights) on them.
     std::cout << "moving edge, motion zeroed: spatial " << sp << " temporal " << wrong << "\n";
-    // Measured 0.95x spatial's error: the patch distance keeps the other side's candidates out
-    // (with the patch distance left out of the neighbours' weights it is 2.9x).
+    // Measured 0.98x spatial's error: the patch distance keeps the other side's candidates out
+    // (with the patch distance left out of the neighbours' weights it is 2.8x).
     EXPECT_LT(wrong, sp * 1.1) << "spatial " << sp << " mis-registered temporal " << wrong;
 }
 
