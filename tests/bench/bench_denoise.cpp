@@ -136,13 +136,17 @@ Expected<void> denoise_temporally(std::vector<FrameImage>& frames, const std::ve
     return denoise_frame_temporal(frames[f], prepared[f], nbs, opt, name);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+struct BenchArgs {
     DenoiseOptions opt;
     bool temporal = false;
     std::vector<std::string> files;
-    bool& zero_motion = g_zero_motion;
+};
+
+BenchArgs parse_args(int argc, char** argv) {
+    BenchArgs args;
+    DenoiseOptions& opt = args.opt;
+    bool& temporal = args.temporal;
+    std::vector<std::string>& files = args.files;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         auto next = [&] { return i + 1 < argc ? std::string(argv[++i]) : std::string("0"); };
@@ -166,9 +170,19 @@ int main(int argc, char** argv) {
         else if (a == "--threads") opt.threads = std::stoi(next());
         else if (a == "--temporal") temporal = true;
         else if (a == "--temporal-radius") opt.temporal_radius = std::stoi(next());
-        else if (a == "--zero-motion") zero_motion = true;
+        else if (a == "--zero-motion") g_zero_motion = true;
         else files.push_back(a);
     }
+    return args;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    BenchArgs args = parse_args(argc, argv);
+    const DenoiseOptions& opt = args.opt;
+    const bool temporal = args.temporal;
+    const std::vector<std::string>& files = args.files;
     if (files.size() < 2) {
         std::fprintf(stderr, "usage: bench_denoise REF.exr FRAME.exr... [options]\n");
         return 2;
