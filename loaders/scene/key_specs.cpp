@@ -20,7 +20,7 @@ const std::vector<KeySpec>& scene_key_specs() {
         {"render.filter", "string", "\"gaussian\"", "pixel filter: box, gaussian, blackman-harris"},
         {"render.filter_radius", "float", "1.5", "filter radius in pixels (> 0 and <= 8)"},
         {"render.sampler", "string", "\"sobol\"", "sobol (Owen-scrambled, low discrepancy) or independent"},
-        {"render.adaptive", "bool", "false", "adaptive sampling: pixels stop when converged (spp is the cap)"},
+        {"render.adaptive", "bool", "true", "adaptive sampling: pixels stop when they and their neighbours have converged (spp is the cap; docs/sampling.md)"},
         {"render.noise_threshold", "float", "0.01", "adaptive: relative noise at which a pixel stops (> 0, <= 1)"},
         {"render.min_spp", "int", "0", "adaptive: samples before the first test, 0 = max(16, spp / 16)"},
         {"render.denoise", "bool", "false", "denoise the beauty (R,G,B; the noisy one is kept as noisy.R/G/B, docs/denoiser.md)"},
