@@ -3,6 +3,7 @@
 // stats count exactly the samples traced, and the frame is bit-identical for 1 and 2 threads.
 #include <gtest/gtest.h>
 
+#include "renderer/integrator/adaptive_passes.h"
 #include "renderer/light/area_lights.h"
 #include "renderer/light/environment.h"
 #include "tests/render/render_test_scene.h"
@@ -31,17 +32,18 @@ TEST(AdaptiveSampling, ConvergedPixelsStopEarlyNoisyOnesKeepSampling) {
     double total = 0.0;
     int wall_continued = 0;
     for (int y = 0; y < 8; ++y) {
-        EXPECT_EQ(spp[y * 16 + 15], 16.0f) << "sky pixel: every sample is exactly 1";
+        for (int x = 10; x < 16; ++x)
+            EXPECT_EQ(spp[y * 16 + x], 16.0f) << "sky pixel " << x << "," << y << ": every sample is exactly 1";
         for (int x = 0; x < 5; ++x) wall_continued += spp[y * 16 + x] > 16.0f;
         for (int x = 0; x < 16; ++x) {
             EXPECT_LE(spp[y * 16 + x], 256.0f);
             total += spp[y * 16 + x];
         }
     }
-    // The lit wall is noisy: most of its pixels go past the first checkpoint (measured 30 of 40; a
-    // pixel whose 16 samples all missed the light looks converged — the weakness of a per-pixel test
-    // that keeps adaptive sampling off by default, docs/sampling.md).
-    EXPECT_GE(wall_continued, 24) << "of 40 wall pixels";
+    // The lit wall is noisy: every one of its pixels goes past the first checkpoint. With a per-pixel
+    // test (before the neighbourhood) 10 of these 40 stopped there, their 16 samples having all
+    // missed the light by chance (docs/sampling.md).
+    EXPECT_EQ(wall_continued, 40) << "of 40 wall pixels";
     EXPECT_EQ(static_cast<double>(stats.camera_samples), total);
     EXPECT_LT(total, 128.0 * 256.0);
     // Off: every pixel gets spp samples and there is no spp channel.
@@ -68,6 +70,62 @@ TEST(AdaptiveSampling, FrameIsBitIdenticalForAnyThreadCount) {
     auto b = render_frame(ts.scene, s);
     ASSERT_TRUE(a.ok() && b.ok());
     for (const char* ch : {"R", "G", "B", "A", "spp"}) EXPECT_EQ(channel(*a, ch), channel(*b, ch)) << ch;
+}
+
+// The stopping rule on synthetic samples (AdaptivePasses alone): 5x5 pixels, min_spp 8.
+RenderSettings rule_settings() {
+    RenderSettings s;
+    s.spp = 64;
+    s.min_spp = 8;
+    s.adaptive = true;
+    s.noise_threshold = 0.01f;
+    return s;
+}
+
+TEST(AdaptiveSampling, NeighboursOfANoisyPixelKeepSamplingTheRestStops) {
+    AdaptivePasses ap(rule_settings(), 5, 5);
+    ASSERT_EQ(ap.passes().size(), 4u);  // [0,8) [8,16) [16,32) [32,64)
+    EXPECT_EQ(ap.passes()[0].end, 8);
+    EXPECT_EQ(ap.passes()[3].end, 64);
+    for (int y = 0; y < 5; ++y)
+        for (int x = 0; x < 5; ++x)
+            for (int s = 0; s < 8; ++s) {
+                // Every pixel sees a constant 0.5, except (1, 1), whose samples swing between 0 and 4.
+                const float v = (x == 1 && y == 1) ? (s < 4 ? 0.0f : 4.0f) : 0.5f;
+                ap.add(x, y, s, vec3(v), 1.0f);
+            }
+    ap.end_pass(0);
+    for (int y = 0; y < 5; ++y)
+        for (int x = 0; x < 5; ++x)
+            EXPECT_EQ(ap.active(x, y), x <= 2 && y <= 2) << x << "," << y;
+}
+
+TEST(AdaptiveSampling, TheTestComparesTheFirstHalfWithTheWholeNotEvenWithOdd) {
+    // Samples alternating between two values (what an even/odd split of a stratified sequence sees
+    // across a pixel's footprint) have the same mean in both halves of the run: converged. A run whose
+    // second half differs from its first is not.
+    AdaptivePasses ap(rule_settings(), 2, 1);
+    for (int s = 0; s < 8; ++s) {
+        ap.add(0, 0, s, vec3(s % 2 == 0 ? 0.2f : 0.8f), 1.0f);
+        ap.add(1, 0, s, vec3(s < 4 ? 0.2f : 0.8f), 1.0f);
+    }
+    ap.end_pass(0);
+    EXPECT_TRUE(ap.active(1, 0));
+    EXPECT_TRUE(ap.active(0, 0)) << "its neighbour has not converged";
+    AdaptivePasses first(rule_settings(), 1, 1);
+    for (int s = 0; s < 8; ++s) first.add(0, 0, s, vec3(s % 2 == 0 ? 0.2f : 0.8f), 1.0f);
+    first.end_pass(0);
+    EXPECT_FALSE(first.active(0, 0));
+}
+
+TEST(AdaptiveSampling, OffMeansOnePassOfEverySample) {
+    RenderSettings s = rule_settings();
+    s.adaptive = false;
+    AdaptivePasses ap(s, 3, 3);
+    ASSERT_EQ(ap.passes().size(), 1u);
+    EXPECT_EQ(ap.passes()[0].begin, 0);
+    EXPECT_EQ(ap.passes()[0].end, 64);
+    EXPECT_TRUE(ap.active(2, 2));
 }
 
 }  // namespace md3r::test

@@ -155,4 +155,26 @@ TEST(Cryptomatte, DeterministicForAnyThreadCountAndOffByDefault) {
     EXPECT_EQ(RenderSettings{}.cryptomatte_levels, 0);
 }
 
+// Adaptive sampling renders a pixel in passes and keeps its mattes in between (PixelMattes::Saved):
+// with a threshold no pixel meets, every pixel gets all its samples over four passes, and every
+// channel, the mattes included, is bit for bit that of one uniform pass.
+TEST(Cryptomatte, MattesKeptExactlyAcrossAdaptivePasses) {
+    MatteScene m;
+    RenderSettings s = m.settings();
+    s.spp = 32;
+    s.min_spp = 4;  // passes [0,4) [4,8) [8,16) [16,32)
+    s.adaptive = true;
+    s.noise_threshold = 0.0f;
+    auto passes = m.ts.render(s);
+    s.adaptive = false;
+    auto uniform = m.ts.render(s);
+    ASSERT_GT(uniform.channels.size(), 20u);
+    for (const auto& ch : uniform.channels) {
+        const OutputChannel* other = passes.find(ch.name);
+        ASSERT_NE(other, nullptr) << ch.name;
+        EXPECT_EQ(other->data, ch.data) << ch.name;
+    }
+    EXPECT_NE(passes.find("spp"), nullptr);
+}
+
 }  // namespace md3r::test
