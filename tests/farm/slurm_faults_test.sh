@@ -27,7 +27,7 @@ bash "$SRC/slurm_cluster.sh" start "$CLUSTER" || { tail -5 "$CLUSTER"/log/*.log 
 export SLURM_CONF=$CLUSTER/slurm.conf
 
 SCENE=$SRC/tiny.toml
-RARGS=(--spp 48 --res 96x72 --threads 1)  # about a second a frame: time to act mid-frame
+RARGS=(--spp 48 --res 96x72 --threads 1 --set render.adaptive=false)  # about a second a frame (every pixel all 48 samples): time to act mid-frame
 OUT=$WORK/farm/f.####.exr
 SUB=(submit slurm "$SCENE" --frames 1-6 --chunk 2 --max-parallel 2 --out "$OUT" "${RARGS[@]}" --log-dir "$WORK/logs")
 STATUS=(farm-status --scene "$SCENE" --frames 1-6 --out "$OUT")
