@@ -26,8 +26,11 @@ export SLURM_LOCAL_PORT=${MD3R_SLURM_FAULTS_PORT:-6837}
 bash "$SRC/slurm_cluster.sh" start "$CLUSTER" || { tail -5 "$CLUSTER"/log/*.log 2>/dev/null; skip "the Slurm cluster did not start"; }
 export SLURM_CONF=$CLUSTER/slurm.conf
 
-SCENE=$SRC/tiny.toml
-RARGS=(--spp 48 --res 96x72 --threads 1 --set render.adaptive=false)  # about a second a frame (every pixel all 48 samples): time to act mid-frame
+# tiny.toml with uniform spp (every pixel all 48 samples, not adaptive): about a second a frame, time to act mid-frame
+SCENE=$WORK/tiny.toml
+sed 's/^max_depth = 2$/max_depth = 2\nadaptive = false/' "$SRC/tiny.toml" >"$SCENE"
+grep -q '^adaptive = false$' "$SCENE" || die "could not write $SCENE"
+RARGS=(--spp 48 --res 96x72 --threads 1)
 OUT=$WORK/farm/f.####.exr
 SUB=(submit slurm "$SCENE" --frames 1-6 --chunk 2 --max-parallel 2 --out "$OUT" "${RARGS[@]}" --log-dir "$WORK/logs")
 STATUS=(farm-status --scene "$SCENE" --frames 1-6 --out "$OUT")
