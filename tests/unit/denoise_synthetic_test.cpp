@@ -11,9 +11,13 @@
 #include <random>
 
 #include "renderer/denoise/denoise.h"
+#include "tests/unit/denoise_test_metrics.h"
 
 namespace md3r {
 namespace {
+
+using test::all_finite;
+using test::rmse;
 
 using Fn = std::function<float(int, int)>;
 
@@ -57,26 +61,6 @@ std::vector<float> raw_of(const DenoiseInput& in) {
     std::vector<float> r(in.color[0].size());
     for (size_t i = 0; i < r.size(); ++i) r[i] = 0.5f * (in.color[0][i] + in.color[1][i]);
     return r;
-}
-
-// RMSE over pixels with x in [x0, x1).
-double rmse(const std::vector<float>& a, const std::vector<float>& b, int w, int x0 = 0, int x1 = -1) {
-    if (x1 < 0) x1 = w;
-    double s = 0.0;
-    size_t n = 0;
-    for (size_t i = 0; i < a.size(); ++i) {
-        const int x = static_cast<int>((i / 3) % w);
-        if (x < x0 || x >= x1) continue;
-        s += (a[i] - b[i]) * (a[i] - b[i]);
-        ++n;
-    }
-    return std::sqrt(s / n);
-}
-
-bool all_finite(const std::vector<float>& v) {
-    for (float f : v)
-        if (!std::isfinite(f)) return false;
-    return true;
 }
 
 Fn constant(float v) {

@@ -12,9 +12,13 @@
 #include <random>
 
 #include "renderer/denoise/denoise.h"
+#include "tests/unit/denoise_test_metrics.h"
 
 namespace md3r {
 namespace {
+
+using test::all_finite;
+using test::rmse;
 
 using Fn = std::function<float(int, int)>;
 
@@ -56,20 +60,6 @@ Frame make(int w, int h, const Fn& colour, float sigma, unsigned seed, const Fn&
     return f;
 }
 
-// RMSE over pixels with x in [x0, x1).
-double rmse(const std::vector<float>& a, const std::vector<float>& b, int w, int x0 = 0, int x1 = -1) {
-    if (x1 < 0) x1 = w;
-    double s = 0.0;
-    size_t n = 0;
-    for (size_t i = 0; i < a.size(); ++i) {
-        const int x = static_cast<int>((i / 3) % w);
-        if (x < x0 || x >= x1) continue;
-        s += (a[i] - b[i]) * (a[i] - b[i]);
-        ++n;
-    }
-    return std::sqrt(s / n);
-}
-
 PreparedDenoiseFrame prepared(const Frame& f, const DenoiseOptions& o = {}) {
     auto p = prepare_denoise(f.in, o);
     EXPECT_TRUE(p.ok());
@@ -108,12 +98,6 @@ std::vector<float> spatial(const Frame& f, const DenoiseOptions& o = {}) {
     auto out = denoise(f.in, o);
     EXPECT_TRUE(out.ok());
     return out.ok() ? out->color : std::vector<float>{};
-}
-
-bool all_finite(const std::vector<float>& v) {
-    for (float x : v)
-        if (!std::isfinite(x)) return false;
-    return true;
 }
 
 }  // namespace
