@@ -30,6 +30,8 @@ public:
     AdaptivePasses(const RenderSettings& settings, int width, int height);
 
     bool on() const { return on_; }
+    int width() const { return width_; }
+    int height() const { return height_; }
     const std::vector<SampleRange>& passes() const { return passes_; }
     bool active(int x, int y) const { return !on_ || active_[index(x, y)] != 0; }
     bool last_pass(size_t k) const { return k + 1 >= passes_.size(); }

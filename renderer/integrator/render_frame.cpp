@@ -123,10 +123,8 @@ struct PixelSampling {
     }
 };
 
-}  // namespace
-
-Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings& settings, RenderProgress* progress,
-                                  RenderStats* stats) {
+// render_frame's preconditions: an accel, a resolution, spp, bounces, filter, threads and AOVs in range.
+Expected<void> check_settings(const RenderScene& scene, const RenderSettings& settings) {
     if (!scene.accel) return fail(Error::internal("render_frame: no accel"));
     if (settings.width <= 0 || settings.height <= 0 || settings.width > 65536 || settings.height > 65536)
         return fail(SourceLoc{}, "render_frame: invalid resolution " + std::to_string(settings.width) + "x" +
@@ -136,7 +134,80 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
     if (!(settings.filter_radius > 0.0f) || settings.filter_radius > 8.0f)
         return fail(SourceLoc{}, "render_frame: filter_radius must be in (0, 8]");
     if (settings.threads < 0) return fail(SourceLoc{}, "render_frame: threads must be >= 0");
-    if (auto aov = check_aov_settings(scene, settings); !aov) return fail(aov.error());
+    return check_aov_settings(scene, settings);
+}
+
+// What every path of the frame needs to know about the scene and the settings.
+TraceContext trace_context_of(const RenderScene& local, const RenderSettings& settings) {
+    TraceContext ctx;
+    ctx.scene = &local;
+    ctx.settings = &settings;
+    ctx.all_opaque = materials_all_opaque(local);
+    ctx.any_area_light = any_area_light(local);
+    for (const auto& l : local.lights) ctx.lobe_limited_lights |= !l->visibility.diffuse || !l->visibility.specular;
+    // A shadow catcher's frame is a premultiplied layer for a plate: the background is empty.
+    ctx.transparent_background = settings.transparent_film || any_shadow_catcher(local);
+    ctx.light_groups = !local.light_groups.empty();
+    ctx.diff_scale = std::max(0.125f, 1.0f / std::sqrt(static_cast<float>(settings.spp)));
+    return ctx;
+}
+
+// Pixels that adaptive sampling stopped before the last pass store their Cryptomatte accumulation
+// (kept between passes in `saved`, one per pixel) once every pass has run.
+void store_stopped_mattes(const AdaptivePasses& adaptive, const std::vector<PixelMattes::Saved>& saved,
+                          MatteFilm& mattes) {
+    for (int y = 0; y < adaptive.height(); ++y)
+        for (int x = 0; x < adaptive.width(); ++x) {
+            if (adaptive.active(x, y)) continue;
+            PixelMattes pixel_mattes;
+            pixel_mattes.restore(saved[static_cast<size_t>(y) * adaptive.width() + x]);
+            mattes.store(x, y, pixel_mattes);
+        }
+}
+
+struct FrameFilms {
+    const Film& film;
+    const MatteFilm& mattes;
+    const LightGroupFilm& groups;
+};
+
+// The frame's channels from its films, with its camera matrices and counts (also into *stats).
+FrameImage resolve_frame(const FrameFilms& f, const RenderScene& local, const RenderSettings& settings,
+                         const std::vector<TileCounts>& tile_counts, double seconds, RenderStats* stats) {
+    uint64_t rays = 0, rejected = 0, traced = 0;
+    for (const TileCounts& t : tile_counts) {
+        rays += t.rays;
+        rejected += t.rejected;
+        traced += t.traced;
+    }
+
+    FrameImage img = f.film.resolve(settings.adaptive);
+    f.mattes.append_channels(img, local.crypto_layers);
+    if (f.groups.enabled()) f.groups.append_channels(img, local.light_groups, pixel_weights(f.film));
+    f.film.append_half_channels(img);
+    img.world_to_camera = local.camera.world_to_camera(0.5f);
+    img.world_to_ndc = local.camera.world_to_ndc(0.5f);
+    img.frame = settings.frame;
+    img.spp = settings.spp;
+    img.render_seconds = seconds;
+    RenderStats st;
+    st.rays = rays;
+    st.camera_samples = traced;
+    st.rejected_samples = rejected;
+    st.seconds = seconds;
+    img.extra["rays"] = std::to_string(rays);
+    img.extra["mrays_per_s"] = std::to_string(st.mrays_per_second());
+    img.extra["rejected_samples"] = std::to_string(rejected);
+    img.extra["spp_mean"] = std::to_string(static_cast<double>(traced) / (static_cast<double>(settings.width) * settings.height));
+    if (stats) *stats = st;
+    return img;
+}
+
+}  // namespace
+
+Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings& settings, RenderProgress* progress,
+                                  RenderStats* stats) {
+    if (auto ok = check_settings(scene, settings); !ok) return fail(ok.error());
 
     const auto t_start = std::chrono::steady_clock::now();
 
@@ -151,16 +222,7 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
     }
     const RenderScene& local = resized ? *resized : scene;
 
-    TraceContext ctx;
-    ctx.scene = &local;
-    ctx.settings = &settings;
-    ctx.all_opaque = materials_all_opaque(local);
-    ctx.any_area_light = any_area_light(local);
-    for (const auto& l : local.lights) ctx.lobe_limited_lights |= !l->visibility.diffuse || !l->visibility.specular;
-    // A shadow catcher's frame is a premultiplied layer for a plate: the background is empty.
-    ctx.transparent_background = settings.transparent_film || any_shadow_catcher(local);
-    ctx.light_groups = !local.light_groups.empty();
-    ctx.diff_scale = std::max(0.125f, 1.0f / std::sqrt(static_cast<float>(settings.spp)));
+    const TraceContext ctx = trace_context_of(local, settings);
 
     const FilterSampler filter(PixelFilter{settings.filter, settings.filter_radius});  // importance-sampled offsets
     Film film(settings.width, settings.height, settings.half_buffers);
@@ -216,44 +278,10 @@ Expected<FrameImage> render_frame(const RenderScene& scene, const RenderSettings
         adaptive.end_pass(pass);
     }
     if (cancelled.load()) return fail(SourceLoc{}, "render cancelled");
-    // Pixels that stopped before the last pass store their Cryptomatte accumulation now.
-    if (!saved_mattes.empty())
-        for (int y = 0; y < settings.height; ++y)
-            for (int x = 0; x < settings.width; ++x) {
-                if (adaptive.active(x, y)) continue;
-                PixelMattes pixel_mattes;
-                pixel_mattes.restore(saved_mattes[static_cast<size_t>(y) * settings.width + x]);
-                mattes.store(x, y, pixel_mattes);
-            }
+    if (!saved_mattes.empty()) store_stopped_mattes(adaptive, saved_mattes, mattes);
 
-    uint64_t rays = 0, rejected = 0, traced = 0;
-    for (const TileCounts& t : tile_counts) {
-        rays += t.rays;
-        rejected += t.rejected;
-        traced += t.traced;
-    }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-
-    FrameImage img = film.resolve(settings.adaptive);
-    mattes.append_channels(img, local.crypto_layers);
-    if (groups.enabled()) groups.append_channels(img, local.light_groups, pixel_weights(film));
-    film.append_half_channels(img);
-    img.world_to_camera = local.camera.world_to_camera(0.5f);
-    img.world_to_ndc = local.camera.world_to_ndc(0.5f);
-    img.frame = settings.frame;
-    img.spp = settings.spp;
-    img.render_seconds = seconds;
-    RenderStats st;
-    st.rays = rays;
-    st.camera_samples = traced;
-    st.rejected_samples = rejected;
-    st.seconds = seconds;
-    img.extra["rays"] = std::to_string(rays);
-    img.extra["mrays_per_s"] = std::to_string(st.mrays_per_second());
-    img.extra["rejected_samples"] = std::to_string(rejected);
-    img.extra["spp_mean"] = std::to_string(static_cast<double>(traced) / (static_cast<double>(settings.width) * settings.height));
-    if (stats) *stats = st;
-    return img;
+    return resolve_frame(FrameFilms{film, mattes, groups}, local, settings, tile_counts, seconds, stats);
 }
 
 }  // namespace md3r
