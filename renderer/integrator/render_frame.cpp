@@ -75,6 +75,13 @@ struct TileCounts {
     uint64_t rays = 0, rejected = 0, traced = 0;  // queries, NaN/Inf samples, camera samples
 };
 
+// What adaptive sampling tests for convergence: the radiance, or for a shadow-catcher sample (whose
+// beauty is empty and whose shadow goes to alpha) the fraction of its direct light not occluded.
+vec3 convergence_signal(const FilmSample& fs) {
+    if (!fs.catcher) return fs.radiance;
+    return vec3(fs.catcher_unoccluded > 0.0f ? fs.catcher_occluded / fs.catcher_unoccluded : 0.0f);
+}
+
 // A frame's per-pixel sampling: camera samples [range) of one pixel into the films.
 struct PixelSampling {
     const TraceContext& ctx;
@@ -118,7 +125,7 @@ struct PixelSampling {
             if (groups.enabled() && !fs.catcher) groups.add(x, y, fs.groups, w);
             if (mattes_on) pixel_mattes.add(fs.crypto, fs.hit, w);
             ++c.traced;
-            adaptive.add(x, y, s, fs.radiance * w, w);
+            adaptive.add(x, y, s, convergence_signal(fs) * w, w);
         }
     }
 };

@@ -72,6 +72,36 @@ TEST(AdaptiveSampling, FrameIsBitIdenticalForAnyThreadCount) {
     for (const char* ch : {"R", "G", "B", "A", "spp"}) EXPECT_EQ(channel(*a, ch), channel(*b, ch)) << ch;
 }
 
+// A shadow catcher's beauty is empty: its shadow is in alpha, from the occluded and unoccluded light
+// of its samples. The test follows that (the lit fraction of a catcher sample), so a soft shadow's
+// penumbra keeps sampling, where a test on RGB alone would stop every catcher pixel at min_spp.
+TEST(AdaptiveSampling, ShadowCatcherPenumbraKeepsSampling) {
+    TestScene ts;
+    Material ground = lambert(vec3(0.5f));
+    ground.shadow_catcher = true;
+    ts.add(make_ground(0.0f, 50.0f), ground);
+    ts.add(make_quad(vec3(-0.5f, 1, -0.5f), vec3(1, 0, 0), vec3(0, 0, 1)), lambert(vec3(0.5f)));  // blocker, facing down
+    ASSERT_TRUE(ts.commit());
+    ts.scene.lights.push_back(std::make_shared<SphereLight>(vec3(0.3f, 3, 0), 0.6f, vec3(30.0f)));  // soft shadow
+    look(ts.scene.camera, vec3(0, 6, 0.01f), vec3(0), vec3(0, 1, 0), 50.0f);  // straight down
+    RenderSettings s = box_settings(32, 32, 256);
+    s.adaptive = true;
+    s.min_spp = 16;
+    auto img = render_frame(ts.scene, s);
+    ASSERT_TRUE(img.ok());
+    const auto& A = channel(*img, "A");
+    const auto& spp = channel(*img, "spp");
+    const auto& id = channel(*img, "id.object");
+    int penumbra = 0, penumbra_sampled = 0;
+    for (size_t i = 0; i < A.size(); ++i) {
+        if (id[i] != 1.0f || A[i] < 0.1f || A[i] > 0.9f) continue;  // catcher pixels in partial shadow
+        ++penumbra;
+        penumbra_sampled += spp[i] > 16.0f;
+    }
+    ASSERT_GE(penumbra, 20);
+    EXPECT_GE(penumbra_sampled, penumbra * 9 / 10) << "of " << penumbra << " penumbra pixels";
+}
+
 // The stopping rule on synthetic samples (AdaptivePasses alone): 5x5 pixels, min_spp 8.
 RenderSettings rule_settings() {
     RenderSettings s;
