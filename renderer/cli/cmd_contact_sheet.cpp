@@ -44,15 +44,9 @@ int run_contact_sheet(const SheetArgs& a) {
         std::cerr << "md3render contact-sheet: '" << a.pattern << "' has no frame number (#### or %04d)\n";
         return kExitUsage;
     }
-    std::vector<int> frames;
-    if (!a.frames.empty()) {
-        auto f = parse_frame_spec(a.frames);
-        if (!f) { std::cerr << "md3render contact-sheet: " << f.error().str() << "\n"; return kExitUsage; }
-        frames = *f;
-    } else {
-        frames = frames_on_disk(a.pattern);
-        if (frames.empty()) { std::cerr << "md3render contact-sheet: no file matches '" << a.pattern << "'\n"; return kExitUsage; }
-    }
+    auto requested = requested_frames(a.frames, a.pattern);
+    if (!requested) { std::cerr << "md3render contact-sheet: " << requested.error().str() << "\n"; return kExitUsage; }
+    const std::vector<int> frames = std::move(*requested);
     std::vector<std::pair<int, std::filesystem::path>> items;
     for (int f : frames) items.emplace_back(f, *expand_frame_pattern(a.pattern, f));
     auto r = write_contact_sheet(items, a.out, opt);

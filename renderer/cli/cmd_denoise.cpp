@@ -39,14 +39,9 @@ int run_sequence(const DenoiseArgs& a) {
     job.temporal = a.temporal;
     job.exposure = a.exposure;
     job.opt.threads = a.threads;
-    if (!a.frames.empty()) {
-        auto f = parse_frame_spec(a.frames);
-        if (!f) { std::cerr << "md3render denoise: --frames: " << f.error().str() << "\n"; return kExitUsage; }
-        job.frames = *f;
-    } else {
-        job.frames = frames_on_disk(a.in);
-        if (job.frames.empty()) { std::cerr << "md3render denoise: no file matches '" << a.in << "'\n"; return kExitUsage; }
-    }
+    auto frames = requested_frames(a.frames, a.in);
+    if (!frames) { std::cerr << "md3render denoise: " << frames.error().str() << "\n"; return kExitUsage; }
+    job.frames = std::move(*frames);
     return run_denoise_sequence(job, std::cout, std::cerr);
 }
 

@@ -110,4 +110,11 @@ std::vector<int> frames_on_disk(const fs::path& pattern) {
     return out;
 }
 
+Expected<std::vector<int>> requested_frames(const std::string& spec, const fs::path& pattern) {
+    if (!spec.empty()) return parse_frame_spec(spec);
+    std::vector<int> frames = frames_on_disk(pattern);
+    if (frames.empty()) return fail(Error("no file matches '" + pattern.string() + "'"));
+    return frames;
+}
+
 }  // namespace md3r

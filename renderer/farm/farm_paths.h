@@ -48,4 +48,8 @@ Expected<FramePlan> plan_frames(const SceneDesc& scene, const FrameRequest& requ
 // Frame numbers whose file exists for `pattern` (placeholder in the file name), sorted.
 std::vector<int> frames_on_disk(const std::filesystem::path& pattern);
 
+// The frames a command over a pattern's files works on: `spec` parsed (docs/cli.md) when given, else
+// every frame on disk; fails (a usage error) on a bad spec or when no file matches.
+Expected<std::vector<int>> requested_frames(const std::string& spec, const std::filesystem::path& pattern);
+
 }  // namespace md3r
