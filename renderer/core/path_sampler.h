@@ -155,24 +155,10 @@ public:
         const uint32_t i = split_index(dim >> 1, j, m);
         return {coordinate(i, dim), coordinate(i, dim + 1)};
     }
-    // All m of them at once: out[j] = uniform2_split(dim, j, m) for j < m, with the pair's seeds
-    // looked up once (and, for m a power of two, the reversed index s m + j formed from the
-    // sample's reversed index: the same bits).
-    void uniform2_split_all(uint32_t dim, uint32_t m, vec2* out) const {
-        if (kind_ == SamplerKind::Independent || m <= 1 || (m & (m - 1)) != 0) {
-            for (uint32_t j = 0; j < m; ++j) out[j] = uniform2_split(dim, j, m);
-            return;
-        }
-        using namespace sobol_detail;
-        const uint32_t ps = seeds_->pair_seed(dim >> 1), c0 = seeds_->coord_seed(dim), c1 = seeds_->coord_seed(dim + 1);
-        const int shift = __builtin_ctz(m);  // reverse(s m + j) = (reverse(s) >> log2 m) | reverse(j), j < m
-        for (uint32_t j = 0; j < m; ++j) {
-            const uint32_t rev = (rev_index_ >> shift) | reverse_bits(j);
-            const uint32_t i = reverse_bits(lower_bits_permutation(rev, ps));
-            out[j] = {to_unit(reverse_bits(lower_bits_permutation(i, c0))),
-                      to_unit(reverse_bits(lower_bits_permutation(sobol1_reversed(i), c1)))};
-        }
-    }
+    // All m of them at once: out[j] = uniform2_split(dim, j, m) for j < m, bit for bit; for m a
+    // power of two the pair's seeds are looked up once and four samples are formed per SSE2
+    // instruction (path_sampler_simd.cpp; the reversed index s m + j comes from the sample's).
+    void uniform2_split_all(uint32_t dim, uint32_t m, vec2* out) const;
     // The first coordinate of uniform2_split(dim, j, m).
     float uniform_split(uint32_t dim, uint32_t j, uint32_t m) const {
         if (kind_ == SamplerKind::Independent) return rng_.uniform(split_dim(dim, j));
