@@ -52,19 +52,40 @@ mat4 placement_at(const CharacterRig& rig, double t_ms) {
     return placement_matrix(rig.placement_at ? rig.placement_at(t_ms) : rig.placement);
 }
 
+namespace {
+
+// write(surface, blend, to_world, mesh) for every present surface at the pose of time t (ms).
+template <class Write>
+void for_each_posed_surface(const CharacterRig& rig, double t, CharacterMeshes& meshes, Write&& write) {
+    CharacterPose pose = pose_at(rig, t);
+    mat4 world = placement_at(rig, t);
+    for (auto& b : meshes.surfaces) {
+        const PartPose& pp = pose[b.part];
+        const Md3Model* m = part_model(rig.parts, b.part);
+        if (!m || !pp.present) continue;
+        write(m->surfaces[b.surface], pp.blend, world * orientation_matrix(pp.orient), *b.mesh);
+    }
+}
+
+}  // namespace
+
 void update_character_meshes(const CharacterRig& rig, std::span<const double> times, CharacterMeshes& meshes) {
     for (int k = 0; k < meshes.time_steps; ++k) {
         double t = times.empty() ? 0.0 : times[std::min<size_t>(k, times.size() - 1)];
-        CharacterPose pose = pose_at(rig, t);
-        mat4 world = placement_at(rig, t);
-        for (auto& b : meshes.surfaces) {
-            const PartPose& pp = pose[b.part];
-            const Md3Model* m = part_model(rig.parts, b.part);
-            if (!m || !pp.present) continue;
-            mat4 to_world = world * orientation_matrix(pp.orient);
-            write_surface_vertices(m->surfaces[b.surface], pp.blend, to_world, k, *b.mesh, rig.cubic);
-        }
+        for_each_posed_surface(rig, t, meshes, [&](const Md3Surface& s, const FrameBlend& blend, const mat4& to_world,
+                                                   TriangleMesh& mesh) {
+            write_surface_vertices(s, blend, to_world, k, mesh, rig.cubic);
+        });
     }
+}
+
+void update_character_frame_positions(const CharacterRig& rig, const std::array<double, 2>& neighbour_ms,
+                                      CharacterMeshes& meshes) {
+    for (int which = 0; which < 2; ++which)
+        for_each_posed_surface(rig, neighbour_ms[which], meshes,
+                               [&](const Md3Surface& s, const FrameBlend& blend, const mat4& to_world, TriangleMesh& mesh) {
+                                   write_surface_frame_positions(s, blend, to_world, which, mesh, rig.cubic);
+                               });
 }
 
 bool tag_world_position(const CharacterRig& rig, std::string_view tag, double t_ms, vec3& out) {

@@ -4,6 +4,7 @@
 // Per frame and time sample: animation clock (legs, torso channels) → tag chain → world vertices.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <span>
@@ -49,6 +50,10 @@ mat4 placement_at(const CharacterRig& rig, double t_ms);
 
 // Writes time step k of every mesh from the pose at sample_times_ms[k] (K = meshes.time_steps).
 void update_character_meshes(const CharacterRig& rig, std::span<const double> sample_times_ms, CharacterMeshes& meshes);
+// Writes every mesh's frame_positions from the poses at the previous and the next frame's shutter
+// centres (ms): what the motion vectors measure against (docs/aovs.md).
+void update_character_frame_positions(const CharacterRig& rig, const std::array<double, 2>& neighbour_ms,
+                                      CharacterMeshes& meshes);
 
 // World position of a tag ("tag_head", "tag_weapon", "tag_torso", or "lower:tag_torso") at a time.
 // Returns false when no part carries it.

@@ -1,5 +1,6 @@
 // renderer/anim/surface_vertices.h — world-space vertices of one MD3 surface at one pose, written
-// into time step k of that surface's TriangleMesh (the per-frame frame state).
+// into time step k of that surface's TriangleMesh (the per-frame frame state), or into its positions
+// at a neighbouring frame (for the motion vectors).
 #pragma once
 
 #include "loaders/md3/md3_model.h"
@@ -20,5 +21,9 @@ void init_surface_mesh(const Md3Surface& surface, int time_steps, TriangleMesh& 
 // (before, a, b, after), which passes exactly through every keyframe (for slow motion).
 void write_surface_vertices(const Md3Surface& surface, const FrameBlend& blend, const mat4& to_world, int step,
                             TriangleMesh& mesh, bool cubic = false);
+// The same positions (no normals) as mesh.frame_positions[which] (0: the previous frame's shutter
+// centre, 1: the next's), allocated on first use: what the motion vectors measure against.
+void write_surface_frame_positions(const Md3Surface& surface, const FrameBlend& blend, const mat4& to_world, int which,
+                                   TriangleMesh& mesh, bool cubic = false);
 
 }  // namespace md3r

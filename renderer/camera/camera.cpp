@@ -67,6 +67,12 @@ void Camera::prepare() {
     cached_frame_ = basis_of(cached_pose_);
 }
 
+bool Camera::still_between_frames() const {
+    if (!is_static()) return false;
+    if (!neighbour_poses || poses.empty()) return true;
+    return same_pose((*neighbour_poses)[0], poses[0]) && same_pose((*neighbour_poses)[1], poses[0]);
+}
+
 bool Camera::prepared_for(int w, int h) const {
     if (width != w || height != h) return false;
     return poses.size() == 1 ? cached_ && same_pose(poses[0], cached_pose_) : !cached_;
@@ -141,8 +147,14 @@ mat4 Camera::world_to_ndc(float time) const {
     return glm::perspective(fov, aspect(), near_clip, far_clip) * world_to_camera(time);
 }
 
-bool Camera::project(const vec3& p, float time, vec2& film) const {
-    const Basis b = frame_at(time);
+bool Camera::project(const vec3& p, float time, vec2& film) const { return project_in(frame_at(time), p, film); }
+
+bool Camera::project_at_neighbour(const vec3& p, int which, vec2& film) const {
+    if (!neighbour_poses) return false;
+    return project_in(basis_of((*neighbour_poses)[static_cast<size_t>(which)]), p, film);
+}
+
+bool Camera::project_in(const CameraFrame& b, const vec3& p, vec2& film) const {
     const vec3 d = p - b.pos;
     const float z = glm::dot(d, b.fwd);
     if (z <= 1e-8f) return false;

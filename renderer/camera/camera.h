@@ -7,6 +7,8 @@
 // blur uses the same time samples as the characters.
 #pragma once
 
+#include <array>
+#include <optional>
 #include <vector>
 
 #include "loaders/base/math.h"
@@ -51,13 +53,20 @@ public:
     float aperture_radius = 0.0f;  // metres; 0 = pinhole
     float focus_distance = 1.0f;   // metres, along the view axis
     float near_clip = 0.01f, far_clip = 1000.0f;  // only for world_to_ndc
-    // Length of the shutter in frames (the poses span it); the motion AOV divides the film
-    // displacement over the shutter by it to give pixels per frame. 0 = instantaneous shutter.
+    // Length of the shutter in frames (the poses span it). Without neighbour_poses the motion AOV
+    // divides the film displacement over the shutter by it to give pixels per frame (0 =
+    // instantaneous shutter: no motion measured).
     float shutter_frames = 1.0f;
+    // The poses at the previous and the next frame's shutter centres (the per-frame step sets them):
+    // the motion AOV is then the film displacement to those frames (docs/aovs.md).
+    std::optional<std::array<CameraPose, 2>> neighbour_poses;
 
     CameraPose pose_at(float time) const;
     // True when the camera has one pose for the whole shutter (its frame does not depend on time).
     bool is_static() const { return poses.size() <= 1; }
+    // True when it is static and its neighbour poses (if any) are that pose: the camera does not move
+    // between the previous, this and the next frame.
+    bool still_between_frames() const;
     // Caches the frame of a single-pose (static) camera, so per-ray calls skip rebuilding it; the
     // cache is used only while poses still holds that one pose (render_frame calls this).
     void prepare();
@@ -78,9 +87,12 @@ public:
     mat4 world_to_ndc(float time) const;
     // Film position (pixels) of a world point at time; false when behind the camera.
     bool project(const vec3& p, float time, vec2& film) const;
+    // The same at neighbour pose `which` (0 previous, 1 next frame); false without neighbour_poses.
+    bool project_at_neighbour(const vec3& p, int which, vec2& film) const;
     float aspect() const { return height > 0 ? static_cast<float>(width) / static_cast<float>(height) : 1.0f; }
 
 private:
+    bool project_in(const CameraFrame& frame, const vec3& p, vec2& film) const;
     bool cached_ = false;
     CameraPose cached_pose_;
     CameraFrame cached_frame_;

@@ -39,6 +39,9 @@ struct TriangleMesh {
     std::vector<std::vector<float>> positions;
     // normals[k]: shading normals for time step k (world space, unit). Empty: use geometric normal.
     std::vector<std::vector<vec3>> normals;
+    // Positions (laid out as positions[k]) at the shutter centres of the previous and the next frame,
+    // for the motion vectors (docs/aovs.md); not traced. Empty: the mesh does not move between frames.
+    std::array<std::vector<float>, 2> frame_positions;
     std::vector<vec2> uvs;                       // empty if untextured
     uint32_t material = 0;                       // index into the scene's material table
     const AlphaMask* alpha = nullptr;            // non-null: alpha-tested (filter functions)
@@ -55,6 +58,7 @@ struct TriangleMesh {
         const float* p = positions[step].data() + 3 * v;
         return {p[0], p[1], p[2]};
     }
+    bool moves_between_frames() const { return !frame_positions[0].empty(); }
     void set_position(int step, uint32_t v, const vec3& p) {
         float* q = positions[step].data() + 3 * v;
         q[0] = p.x; q[1] = p.y; q[2] = p.z;

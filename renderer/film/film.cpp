@@ -43,7 +43,8 @@ void Film::add(int x, int y, const FilmSample& s, vec2 offset, float weight, int
             p.best_d2 = d2;
             p.depth = s.depth;
             for (int i = 0; i < 3; ++i) p.ids[i] = s.ids[i];
-            p.motion = s.motion;
+            p.forward = s.forward;
+            p.backward = s.backward;
         }
     }
 }
@@ -93,10 +94,10 @@ FrameImage Film::resolve(bool with_spp) const {
         img.channels[11].data[i] = p.ids[0];
         img.channels[12].data[i] = p.ids[1];
         img.channels[13].data[i] = p.ids[2];
-        img.channels[14].data[i] = p.motion.x;
-        img.channels[15].data[i] = p.motion.y;
-        img.channels[16].data[i] = -p.motion.x;  // linear motion across the frame: back = -forward
-        img.channels[17].data[i] = -p.motion.y;
+        img.channels[14].data[i] = p.forward.x;
+        img.channels[15].data[i] = p.forward.y;
+        img.channels[16].data[i] = p.backward.x;
+        img.channels[17].data[i] = p.backward.y;
     }
     if (with_spp) {
         OutputChannel spp;

@@ -8,7 +8,7 @@
 // Output channels: R,G,B,A (half; RGB premultiplied by coverage as usual for EXR), albedo.R/G/B
 // (half), N.x/N.y/N.z (half, world space, renormalised mean), Z (float, camera-space distance
 // along the view axis; kBackgroundDepth where no sample hit), id.object/id.part/id.surface
-// (float, id + 1, 0 = background), forward.u/v and backward.u/v (float, pixels per frame, +v up,
+// (float, id + 1, 0 = background), forward.u/v and backward.u/v (float, pixels to the next / previous frame, +v up,
 // Nuke's motion layer); with adaptive sampling also spp (float, camera samples the pixel
 // received). docs/aovs.md is the reference for these conventions.
 // With half-buffers on (the denoiser's input, renderer/denoise) append_half_channels adds
@@ -41,7 +41,7 @@ struct FilmSample {
     float ids[3] = {0.0f, 0.0f, 0.0f};  // already id + 1
     float crypto[3] = {0.0f, 0.0f, 0.0f};  // Cryptomatte ids of the hit: object, material, asset
     GroupRadiance groups{};  // radiance per light group (only with light groups; sums to radiance)
-    vec2 motion{0.0f};       // pixels per frame, +y up (docs/aovs.md)
+    vec2 forward{0.0f}, backward{0.0f};  // film motion to the next / previous frame, pixels, +y up (docs/aovs.md)
     // Shadow catcher at the primary hit: direct light with and without occluders (luminance).
     bool catcher = false;
     float catcher_occluded = 0.0f, catcher_unoccluded = 0.0f;
@@ -56,7 +56,7 @@ struct PixelAccum {
     float best_d2 = 1e30f;
     float depth = 0.0f;
     float ids[3] = {0.0f, 0.0f, 0.0f};
-    vec2 motion{0.0f};
+    vec2 forward{0.0f}, backward{0.0f};
     float catcher_weight = 0.0f, catcher_occ = 0.0f, catcher_unocc = 0.0f;
     uint32_t samples = 0;  // camera samples added (adaptive sampling: where samples went)
 };

@@ -202,6 +202,39 @@ int nee_count(const LightSelector& selector, const LightList& lights) {
     return lights.empty() ? 0 : (selector.sample_all() ? static_cast<int>(lights.size()) : 1);
 }
 
+// Film motion of the first hit's surface point, pixels with +y up (docs/aovs.md). With the camera's
+// neighbour poses (the per-frame step sets them) it is the displacement from where the point is
+// seen at this frame's shutter centre to where it is seen at the next (forward) and the previous
+// (backward) frame's; without them, the
+// displacement across the shutter per frame of shutter, taken as linear (backward = -forward), and
+// none for an instantaneous shutter.
+void record_motion(const Camera& cam, const TriangleMesh& m, const SurfaceHit& sh, FilmSample& out) {
+    const int K = std::max(m.time_steps(), 1);
+    if (cam.neighbour_poses) {
+        if (!m.moves_between_frames() && cam.still_between_frames()) return;  // exactly 0
+        // From where the point is seen at the shutter centre (the frame's own time), whatever
+        // the sample's time.
+        vec2 here, there;
+        if (!cam.project(mesh_point_at_time(m, sh.prim, sh.b1, sh.b2, 0.5f), 0.5f, here)) return;
+        for (int which = 0; which < 2; ++which) {
+            const vec3 p = m.moves_between_frames() ? mesh_point_in(m, m.frame_positions[which], sh.prim, sh.b1, sh.b2)
+                                                    : sh.p;
+            if (cam.project_at_neighbour(p, which, there))
+                (which == 1 ? out.forward : out.backward) = vec2(there.x - here.x, here.y - there.y);
+        }
+        return;
+    }
+    if (K == 1 && cam.is_static()) return;  // nothing moves: the motion is exactly 0
+    if (!(cam.shutter_frames > 0.0f)) return;  // an instantaneous shutter measures no motion
+    const vec3 p0 = mesh_point_at_step(m, sh.prim, sh.b1, sh.b2, 0);
+    const vec3 p1 = mesh_point_at_step(m, sh.prim, sh.b1, sh.b2, K - 1);
+    vec2 f0, f1;
+    if (cam.project(p0, 0.0f, f0) && cam.project(p1, 1.0f, f1)) {
+        out.forward = vec2(f1.x - f0.x, f0.y - f1.y) / cam.shutter_frames;
+        out.backward = -out.forward;
+    }
+}
+
 // First-hit AOVs of the camera sample.
 void record_first_hit(const RenderScene& scene, const SurfaceHit& sh, const vec3& albedo, float time, FilmSample& out) {
     out.hit = true;
@@ -214,15 +247,7 @@ void record_first_hit(const RenderScene& scene, const SurfaceHit& sh, const vec3
     out.ids[1] = static_cast<float>(m.part_id + 1u);
     out.ids[2] = static_cast<float>(m.surface_id + 1u);
     for (int l = 0; l < 3; ++l) out.crypto[l] = m.crypto[l];
-    const int K = std::max(m.time_steps(), 1);
-    if (K == 1 && scene.camera.is_static()) return;  // nothing moves: the motion is exactly 0
-    if (!(scene.camera.shutter_frames > 0.0f)) return;  // an instantaneous shutter measures no motion
-    const vec3 p0 = mesh_point_at_step(m, sh.prim, sh.b1, sh.b2, 0);
-    const vec3 p1 = mesh_point_at_step(m, sh.prim, sh.b1, sh.b2, K - 1);
-    vec2 f0, f1;
-    // Pixels per frame, +y up (docs/aovs.md): film y grows downwards.
-    if (scene.camera.project(p0, 0.0f, f0) && scene.camera.project(p1, 1.0f, f1))
-        out.motion = vec2(f1.x - f0.x, f0.y - f1.y) / scene.camera.shutter_frames;
+    record_motion(scene.camera, m, sh, out);
 }
 
 // The next-event samples of a vertex, the one loop both estimators below share: every light (few

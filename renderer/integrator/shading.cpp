@@ -9,8 +9,22 @@
 namespace md3r {
 
 vec3 mesh_point_at_step(const TriangleMesh& m, uint32_t prim, float b1, float b2, int step) {
+    return mesh_point_in(m, m.positions[static_cast<size_t>(step)], prim, b1, b2);
+}
+
+vec3 mesh_point_at_time(const TriangleMesh& m, uint32_t prim, float b1, float b2, float t) {
+    const int K = m.time_steps();
+    if (K <= 1) return mesh_point_at_step(m, prim, b1, b2, 0);
+    const float s = std::clamp(t, 0.0f, 1.0f) * static_cast<float>(K - 1);
+    const int i = std::min(static_cast<int>(s), K - 2);
+    const float f = s - static_cast<float>(i);
+    return glm::mix(mesh_point_at_step(m, prim, b1, b2, i), mesh_point_at_step(m, prim, b1, b2, i + 1), f);
+}
+
+vec3 mesh_point_in(const TriangleMesh& m, const std::vector<float>& positions, uint32_t prim, float b1, float b2) {
+    auto at = [&](uint32_t v) { return vec3(positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]); };
     const uint32_t i0 = m.indices[3 * prim], i1 = m.indices[3 * prim + 1], i2 = m.indices[3 * prim + 2];
-    return (1.0f - b1 - b2) * m.position(step, i0) + b1 * m.position(step, i1) + b2 * m.position(step, i2);
+    return (1.0f - b1 - b2) * at(i0) + b1 * at(i1) + b2 * at(i2);
 }
 
 SurfaceHit make_surface_hit(const TriangleMesh& m, const Hit& hit, const Ray& ray) {

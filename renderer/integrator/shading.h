@@ -13,6 +13,10 @@ namespace md3r {
 
 // Interpolated position of a triangle point at time step `step` (an exact step index).
 vec3 mesh_point_at_step(const TriangleMesh& m, uint32_t prim, float b1, float b2, int step);
+// Its position at shutter time t in [0, 1], lerped between the bracketing steps as rays see it.
+vec3 mesh_point_at_time(const TriangleMesh& m, uint32_t prim, float b1, float b2, float t);
+// The same point in a position array laid out as m.positions[k] (e.g. m.frame_positions[i]).
+vec3 mesh_point_in(const TriangleMesh& m, const std::vector<float>& positions, uint32_t prim, float b1, float b2);
 
 // Shading record for `hit` on mesh `m` along `ray`. Normals are flipped to face the ray
 // (back_face records whether the flip happened).

@@ -1,6 +1,8 @@
-// renderer/shot/shot_frame.cpp — the per-frame step: shutter sample times → character poses →
-// BVH commit → camera poses (prepare_frame); then render, metadata, denoise, AOV selection.
+// renderer/shot/shot_frame.cpp — the per-frame step: shutter sample times → character poses (and the
+// neighbour frames' poses, for the motion vectors) → BVH commit → camera poses (prepare_frame); then
+// render, metadata, denoise, AOV selection.
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "renderer/denoise/frame_denoise.h"
@@ -33,16 +35,24 @@ CameraState framed_camera(const ShotState& state, const SceneCamera& cam, float 
 
 Expected<PreparedFrame> prepare_frame(Shot& shot, int frame) {
     const ShotClock& clock = shot.clock;
-    if (auto r = shot.state->update(clock.sample_ms(frame)); !r) return fail(r.error());
+    const double centre = clock.shutter_centre(frame);
+    // The previous and the next frame's shutter centres: the motion vectors' ends (docs/aovs.md).
+    const std::array<double, 2> neighbours{centre - 1.0, centre + 1.0};
+    if (auto r = shot.state->update(clock.sample_ms(frame), {clock.ms(neighbours[0]), clock.ms(neighbours[1])}); !r)
+        return fail(r.error());
     PreparedFrame out;
     RenderScene& scene = shot.state->scene();
     scene.camera.poses.clear();
     if (shot.desc.camera.mode == SceneCameraMode::Framed) {
+        // Framed on this frame's pose: the camera is taken as still between frames.
         out.mid = framed_camera(*shot.state, shot.desc.camera, shot.camera.aperture_radius);
         scene.camera.poses.assign(static_cast<size_t>(clock.time_samples), out.mid.pose);
+        scene.camera.neighbour_poses = std::array<CameraPose, 2>{out.mid.pose, out.mid.pose};
     } else {
         for (double f : clock.sample_frames(frame)) scene.camera.poses.push_back(shot.camera_at(f).pose);
-        out.mid = shot.camera_at(clock.shutter_centre(frame));
+        out.mid = shot.camera_at(centre);
+        scene.camera.neighbour_poses =
+            std::array<CameraPose, 2>{shot.camera_at(neighbours[0]).pose, shot.camera_at(neighbours[1]).pose};
     }
     scene.camera.width = shot.settings.width;
     scene.camera.height = shot.settings.height;

@@ -201,9 +201,12 @@ Expected<void> ShotState::build(BvhPolicy policy) {
     return {};
 }
 
-Expected<void> ShotState::update(std::span<const double> times) {
+Expected<void> ShotState::update(std::span<const double> times, const std::array<double, 2>& neighbour_ms) {
     const auto t0 = std::chrono::steady_clock::now();
-    for (auto& c : characters_) update_character_meshes(c->rig, times, c->meshes);
+    for (auto& c : characters_) {
+        update_character_meshes(c->rig, times, c->meshes);
+        update_character_frame_positions(c->rig, neighbour_ms, c->meshes);
+    }
     last_pose_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (!accel_) return fail(Error("internal: ShotState::update before build"));
     return accel_->commit_frame();

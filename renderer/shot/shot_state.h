@@ -6,6 +6,7 @@
 // BVH work in renderer/accel, shading in renderer/integrator.
 #pragma once
 
+#include <array>
 #include <map>
 #include <memory>
 #include <string>
@@ -54,8 +55,10 @@ public:
 
     // Creates the accel and registers every mesh (call once after adding everything).
     Expected<void> build(BvhPolicy policy);
-    // Poses every character at the sample times (ms, K of them) and commits the accel.
-    Expected<void> update(std::span<const double> sample_times_ms);
+    // Poses every character at the sample times (ms, K of them) and at the previous and the next
+    // frame's shutter centres (ms; the meshes' frame_positions, for the motion vectors), and commits
+    // the accel.
+    Expected<void> update(std::span<const double> sample_times_ms, const std::array<double, 2>& neighbour_ms);
     // Wall time of the last update's posing (vertex writes of every character, all K samples), ms;
     // the BVH part is accel()->stats().last_commit_ms. Reported per frame in the stats sidecar.
     double last_pose_ms() const { return last_pose_ms_; }

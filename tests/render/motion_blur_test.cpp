@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 
 #include "renderer/film/film.h"
 #include "renderer/light/environment.h"
@@ -125,6 +127,59 @@ TEST(MotionBlur, MotionVectorIsPixelsPerFrameWithVUp) {
     // An instantaneous shutter measures no motion.
     ts.scene.camera.shutter_frames = 0.0f;
     EXPECT_EQ(pixel(ts.render(box_settings(W, H, 4)), "forward.v", 4, 16), 0.0f);
+}
+
+}  // namespace md3r::test
+
+namespace md3r::test {
+
+// With the neighbour frames given (as the per-frame step gives them), the vectors are the film
+// displacement from the shutter centre to where the point is seen at the next (forward) and
+// previous (backward) frame: measured, not assumed linear (the instantaneous shutter: ShotMotion).
+TEST(MotionBlur, MotionVectorsMeasureToTheNeighbourFramesWhenGiven) {
+    const int W = 32, H = 8;
+    const float fov = 30.0f;
+    auto render_with = [&](const CameraPose& prev, const CameraPose& next) {
+        TestScene ts;
+        // Across a shutter of half a frame the quad moves 0.5 m (centre: left edge at -4); at the
+        // previous frame's centre it is 0.5 m to the left, at the next's 1 m to the right. The
+        // vectors start from the shutter centre, whatever time the pixel's sample had.
+        TriangleMesh m = moving_quad({-4.25f, -3.75f}, 8.0f);
+        auto centre_shifted = [&](float dx) {
+            std::vector<float> p = m.positions[0];
+            for (size_t v = 0; v < 4; ++v) p[3 * v] += 0.25f + dx;
+            return p;
+        };
+        m.frame_positions = {centre_shifted(-0.5f), centre_shifted(1.0f)};
+        ts.add(std::move(m), lambert(vec3(0.5f)), true);
+        EXPECT_TRUE(ts.commit());
+        look(ts.scene.camera, vec3(0), vec3(0, 0, -1), vec3(0, 1, 0), fov);
+        ts.scene.camera.shutter_frames = 0.5f;
+        ts.scene.camera.neighbour_poses = std::array<CameraPose, 2>{prev, next};
+        return ts.render(box_settings(W, H, 4));
+    };
+    Camera here;
+    look(here, vec3(0), vec3(0, 0, -1), vec3(0, 1, 0), fov);
+    const CameraPose still = here.poses[0];
+    const float px_per_m = H / (2.0f * 5.0f * std::tan(glm::radians(fov) / 2));
+    const FrameImage a = render_with(still, still);
+    EXPECT_NEAR(pixel(a, "forward.u", 16, 4), 1.0f * px_per_m, 1e-3);
+    EXPECT_NEAR(pixel(a, "backward.u", 16, 4), -0.5f * px_per_m, 1e-3);
+    EXPECT_NEAR(pixel(a, "forward.v", 16, 4), 0.0f, 1e-4);
+    // The camera moving as well: 0.25 m right at the next frame (the point moves 0.25 m less to
+    // the right on film), 0.5 m up at the previous (the point is seen lower: -v).
+    CameraPose right = still, up = still;
+    right.position.x += 0.25f;
+    right.look_at.x += 0.25f;
+    up.position.y += 0.5f;
+    up.look_at.y += 0.5f;
+    const FrameImage b = render_with(up, right);
+    EXPECT_NEAR(pixel(b, "forward.u", 16, 4), 0.75f * px_per_m, 1e-3);
+    EXPECT_NEAR(pixel(b, "forward.v", 16, 4), 0.0f, 1e-4);
+    EXPECT_NEAR(pixel(b, "backward.u", 16, 4), -0.5f * px_per_m, 1e-3);
+    EXPECT_NEAR(pixel(b, "backward.v", 16, 4), -0.5f * px_per_m, 1e-3);
+    // Background pixels: no motion.
+    EXPECT_EQ(pixel(b, "forward.u", 0, 4), 0.0f);
 }
 
 }  // namespace md3r::test
