@@ -21,6 +21,7 @@ namespace {
 struct DenoiseArgs {
     std::string in, out, preview, frames;
     int threads = 0;
+    int temporal_radius = 0;  // 0: the denoiser's default (DenoiseOptions::temporal_radius)
     float exposure = 0.0f;
     bool temporal = false;
 };
@@ -39,6 +40,7 @@ int run_sequence(const DenoiseArgs& a) {
     job.temporal = a.temporal;
     job.exposure = a.exposure;
     job.opt.threads = a.threads;
+    if (a.temporal_radius > 0) job.opt.temporal_radius = a.temporal_radius;
     auto frames = requested_frames(a.frames, a.in);
     if (!frames) { std::cerr << "md3render denoise: " << frames.error().str() << "\n"; return kExitUsage; }
     job.frames = std::move(*frames);
@@ -46,6 +48,10 @@ int run_sequence(const DenoiseArgs& a) {
 }
 
 int run_denoise(const DenoiseArgs& a) {
+    if (a.temporal_radius > 0 && !a.temporal) {
+        std::cerr << "md3render denoise: --temporal-radius needs --temporal\n";
+        return kExitUsage;
+    }
     if (pattern_has_frame(a.in)) return run_sequence(a);
     if (a.temporal || !a.frames.empty()) {
         std::cerr << "md3render denoise: --temporal and --frames need a frame pattern ('shot.####.exr'), not '" << a.in
@@ -87,6 +93,10 @@ void add_denoise_command(CLI::App& root, std::vector<Command>& out) {
     app->add_option("--frames", args->frames, "sequence: the frames to write, e.g. 1-48 (default: every input on disk)");
     app->add_flag("--temporal", args->temporal,
                   "sequence: filter each frame with its previous and next frames' buffers (less flicker)");
+    app->add_option("--temporal-radius", args->temporal_radius,
+                    "with --temporal: each neighbour frame's window is (2 R + 1)^2 pixels (default 1; 2 and 3 flicker "
+                    "less and cost more, docs/denoiser.md)")
+        ->check(CLI::Range(1, 3));
     app->add_option("--preview", args->preview, "also write a PNG/JPEG preview of the denoised beauty");
     app->add_option("--exposure", args->exposure, "preview exposure in stops")->check(CLI::Range(-20.0f, 20.0f));
     app->add_option("--threads", args->threads, "worker threads (0 = all)")->check(CLI::Range(0, 1024));

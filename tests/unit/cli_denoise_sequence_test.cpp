@@ -103,3 +103,52 @@ TEST(CliDenoiseSequence, MismatchedSizeAndMissingMotionAreExitStatus2NamingTheFi
     EXPECT_EQ(single.status, 2) << single.err;
     EXPECT_NE(single.err.find("frame pattern"), std::string::npos) << single.err;
 }
+
+// --temporal-radius 2 takes a 5x5 window of each neighbour instead of 3x3: on a static shot with
+// different noise per frame the middle frame's denoised output moves less against its neighbours'.
+// Without --temporal it is a usage error.
+TEST(CliDenoiseSequence, WiderTemporalRadiusFlickersLess) {
+    MD3R_REQUIRE_BASEOA();
+    constexpr int kW = 128, kH = 72;
+    auto dir = test::scratch_dir("cli_denoise_radius");
+    for (int f = 1; f <= 3; ++f) {
+        auto r = test::run_command(exe() + " render " + bench_still() + " --res 128x72 --spp 16 --denoise --no-report" +
+                                   " --no-preview --set render.seed=" + std::to_string(f) + " --out " +
+                                   test::shell_quote(dir / ("s" + std::to_string(f) + ".####.exr")));
+        ASSERT_EQ(r.status, 0) << r.err;
+        fs::rename(dir / ("s" + std::to_string(f) + ".0001.exr"), dir / ("seq.000" + std::to_string(f) + ".exr"));
+    }
+    auto flicker = [&](const std::string& radius) {
+        const fs::path out = dir / ("r" + radius);
+        auto r = test::run_command(exe() + " denoise " + test::shell_quote(dir / "seq.####.exr") + " --temporal" +
+                                   " --temporal-radius " + radius + " --threads 2 --out " +
+                                   test::shell_quote(out / "seq.####.exr"));
+        EXPECT_EQ(r.status, 0) << r.err;
+        const auto a = channel(out / "seq.0001.exr", "G"), b = channel(out / "seq.0002.exr", "G"),
+                   c = channel(out / "seq.0003.exr", "G");
+        // Over the ground's interior (albedo exactly the ground's 0.5 at the pixel and its four
+        // neighbours): the edges keep their noise whatever the radius (docs/decisions/denoiser.md).
+        const auto albedo = channel(dir / "seq.0002.exr", "albedo.G");
+        double sum = 0.0;
+        size_t n = 0;
+        for (int y = 1; y + 1 < kH; ++y)
+            for (int x = 1; x + 1 < kW; ++x) {
+                const size_t i = static_cast<size_t>(y) * kW + x;
+                bool ground = true;
+                for (size_t j : {i, i - 1, i + 1, i - kW, i + kW}) ground = ground && j < albedo.size() && albedo[j] == 0.5f;
+                if (!ground || i >= b.size()) continue;
+                sum += (b[i] - a[i]) * (b[i] - a[i]) + (c[i] - b[i]) * (c[i] - b[i]);
+                n += 2;
+            }
+        EXPECT_GT(n, static_cast<size_t>(kW * kH));  // the ground is most of the frame
+        return n ? std::sqrt(sum / static_cast<double>(n)) : 0.0;
+    };
+    const double r1 = flicker("1"), r2 = flicker("2");
+    std::printf("consecutive-frame RMS: radius 1 %.5f, radius 2 %.5f (%.2fx)\n", r1, r2, r2 / r1);
+    EXPECT_GT(r1, 0.0);
+    EXPECT_LT(r2, 0.97 * r1);
+    auto bad = test::run_command(exe() + " denoise " + test::shell_quote(dir / "seq.####.exr") +
+                                 " --temporal-radius 2 --out " + test::shell_quote(dir / "x.####.exr"));
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_NE(bad.err.find("--temporal-radius needs --temporal"), std::string::npos) << bad.err;
+}
