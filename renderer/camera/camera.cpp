@@ -61,6 +61,12 @@ CameraPose Camera::pose_at(float time) const {
 }
 
 void Camera::prepare() {
+    cached_neighbours_ = neighbour_poses.has_value();
+    if (cached_neighbours_)
+        for (size_t i = 0; i < 2; ++i) {
+            cached_neighbour_poses_[i] = (*neighbour_poses)[i];
+            cached_neighbour_frames_[i] = basis_of(cached_neighbour_poses_[i]);
+        }
     cached_ = poses.size() == 1;
     if (!cached_) return;
     cached_pose_ = poses[0];
@@ -151,7 +157,10 @@ bool Camera::project(const vec3& p, float time, vec2& film) const { return proje
 
 bool Camera::project_at_neighbour(const vec3& p, int which, vec2& film) const {
     if (!neighbour_poses) return false;
-    return project_in(basis_of((*neighbour_poses)[static_cast<size_t>(which)]), p, film);
+    const size_t i = static_cast<size_t>(which);
+    const CameraPose& pose = (*neighbour_poses)[i];
+    if (cached_neighbours_ && same_pose(pose, cached_neighbour_poses_[i])) return project_in(cached_neighbour_frames_[i], p, film);
+    return project_in(basis_of(pose), p, film);
 }
 
 bool Camera::project_in(const CameraFrame& b, const vec3& p, vec2& film) const {

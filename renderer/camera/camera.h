@@ -67,8 +67,9 @@ public:
     // True when it is static and its neighbour poses (if any) are that pose: the camera does not move
     // between the previous, this and the next frame.
     bool still_between_frames() const;
-    // Caches the frame of a single-pose (static) camera, so per-ray calls skip rebuilding it; the
-    // cache is used only while poses still holds that one pose (render_frame calls this).
+    // Caches the frame of a single-pose (static) camera, so per-ray calls skip rebuilding it (and
+    // the neighbour poses' frames); a cache is used only while its poses are unchanged (render_frame
+    // calls this).
     void prepare();
     // True when prepare() has run for the current poses at this resolution (render_frame then
     // renders the scene as it is, without a copy of it).
@@ -96,6 +97,10 @@ private:
     bool cached_ = false;
     CameraPose cached_pose_;
     CameraFrame cached_frame_;
+    // The neighbour poses' frames as of prepare(), used while neighbour_poses still holds them.
+    bool cached_neighbours_ = false;
+    std::array<CameraPose, 2> cached_neighbour_poses_;
+    std::array<CameraFrame, 2> cached_neighbour_frames_;
 };
 
 }  // namespace md3r
