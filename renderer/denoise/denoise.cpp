@@ -105,13 +105,36 @@ unsigned regressor_mask(const DenoiseOptions& o) {
     return m;
 }
 
-// Demodulation divisor per pixel and channel: albedo + eps, 1 where nothing was hit.
-Plane divisor_of(const Plane& albedo, const DenoiseOptions& o) {
+// How pixel i's 3x3 is covered: 0 when some pixel of it shows background (depth outside (0, 1e9):
+// the film writes 1e10 where no sample hit, tests 0), so albedo means there are diluted by coverage;
+// 1 when all hit a surface but the depth jumps by > 10 % (an occlusion edge); 2 otherwise.
+int coverage_class(const std::vector<float>& depth, int w, int h, size_t i) {
+    const int x = static_cast<int>(i % w), y = static_cast<int>(i / w);
+    int cls = 2;
+    for (int qy = std::max(0, y - 1); qy <= std::min(h - 1, y + 1); ++qy)
+        for (int qx = std::max(0, x - 1); qx <= std::min(w - 1, x + 1); ++qx) {
+            const float z = depth[static_cast<size_t>(qy) * w + qx];
+            if (!(z > 0.0f && z < 1e9f)) return 0;
+            if (std::fabs(z - depth[i]) > 0.1f * std::max(z, depth[i])) cls = 1;
+        }
+    return cls;
+}
+
+// Demodulation divisor per pixel and channel: albedo + eps, 1 where nothing was hit. The albedo
+// is the prefiltered one, eps albedo_eps. With demod_raw_albedo, where no pixel of the 3x3 shows
+// background, eps is interior_albedo_eps, and where the depth is continuous too the albedo is the
+// raw mean of the halves (the same samples as the colour's, so their texture noise divides out).
+Plane divisor_of(const Plane& albedo, const DenoiseInput& in, const DenoiseOptions& o) {
     Plane d(albedo.w, albedo.h, 3);
     for (size_t i = 0, n = static_cast<size_t>(albedo.w) * albedo.h; i < n; ++i) {
         const float* a = &albedo.v[i * 3];
+        float raw[3];
+        const int cls = o.demod_raw_albedo ? coverage_class(in.depth, albedo.w, albedo.h, i) : 0;
+        for (int c = 0; c < 3; ++c) raw[c] = 0.5f * (in.albedo[0][i * 3 + c] + in.albedo[1][i * 3 + c]);
+        if (cls == 2) a = raw;
         const bool hit = o.demodulate && (a[0] > 0.0f || a[1] > 0.0f || a[2] > 0.0f);
-        for (int c = 0; c < 3; ++c) d.v[i * 3 + c] = hit ? std::max(a[c], 0.0f) + o.albedo_eps : 1.0f;
+        const float eps = cls > 0 ? o.interior_albedo_eps : o.albedo_eps;
+        for (int c = 0; c < 3; ++c) d.v[i * 3 + c] = hit ? std::max(a[c], 0.0f) + eps : 1.0f;
     }
     return d;
 }
@@ -215,7 +238,7 @@ Expected<PreparedDenoiseFrame> prepare_denoise(DenoiseInput in, const DenoiseOpt
     auto p = std::make_shared<denoise_detail::PreparedInputs>();
     Plane albedo;
     p->F = prefiltered_features(in, opt, albedo);
-    p->div = divisor_of(albedo, opt);
+    p->div = divisor_of(albedo, in, opt);
     for (int k = 0; k < 2; ++k) {
         p->c[k] = plane_of(in.color[k], w, h, 3);
         for (size_t i = 0; i < n * 3; ++i) p->c[k].v[i] /= p->div.v[i];

@@ -1,8 +1,9 @@
 // renderer/denoise/denoise.h — the feature-guided Monte Carlo denoiser on plain float buffers: the
 // inputs (two half-buffers of beauty and features), the options and the one entry point.
 //
-// Method (docs/denoiser.md, docs/decisions/denoiser.md): colour is demodulated by the prefiltered
-// albedo; each half of the beauty is filtered by a per-pixel weighted first-order regression of
+// Method (docs/denoiser.md, docs/decisions/denoiser.md): colour is demodulated by the albedo
+// (prefiltered near background, the raw mean inside surfaces); each half of the beauty is filtered
+// by a per-pixel weighted first-order regression of
 // colour on the features (normal and depth; optionally albedo, screen position) over a square
 // window, with NL-means weights computed on the *other* half (cross filtering, so weights and data
 // have independent noise) times a feature kernel; the two filtered halves are averaged,
@@ -37,8 +38,14 @@ struct DenoiseOptions {
     float k = 0.45f;           // NL-means bandwidth on colour (relative to the noise)
     int feature_radius = 3;    // feature prefilter window
     float feature_k = 0.6f;    // feature prefilter bandwidth
-    float albedo_eps = 0.01f;  // demodulation: colour / (albedo + eps)
+    float albedo_eps = 0.01f;  // demodulation: colour / (albedo + eps), near background
     bool demodulate = true;
+    // Where no pixel of the 3x3 shows background, eps is interior_albedo_eps; where the depth is also
+    // continuous the divisor is the raw mean albedo of the halves (the colour's own samples, so their
+    // texture noise divides out) instead of the prefiltered one. Measured on bench-still 640x360
+    // (docs/decisions/denoiser.md "Fourth round"): character interior 13 % less error at 16 spp.
+    bool demod_raw_albedo = true;
+    float interior_albedo_eps = 0.001f;
     bool regression = true;    // false: NL-means weighted mean instead of the first-order fit
     bool feature_weights = true;  // multiply a normal/depth/albedo kernel into the NL-means weights
     float sigma_normal = 0.25f, sigma_depth = 0.05f, sigma_albedo = 0.1f;  // its widths (depth: relative)
