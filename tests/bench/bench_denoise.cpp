@@ -11,10 +11,12 @@
 // forward/backward channels; zero motion when a frame has none, as a static shot rendered before
 // the frames kept them); the wall/CPU seconds are then the temporal denoise alone (its frame's
 // preparation, done once per frame, is printed on its own line); --zero-motion ignores the motion
-// channels (the neighbours deliberately mis-registered on a moving shot).
+// channels (the neighbours deliberately mis-registered on a moving shot). --dump PREFIX writes per
+// frame a float dump of reference, noisy, denoised, albedos and features for offline analysis.
 //   bench_denoise REF.exr FRAME.exr... [--temporal] [--temporal-radius T] [--zero-motion] [--radius R] [--patch F] [--k K] [--albedo-feature]
 //                 [--position] [--second-pass] [--second-k K] [--no-regression] [--no-demod]
-//                 [--no-feature-weights] [--no-blend] [--threads N] ...
+//                 [--no-feature-weights] [--no-blend] [--no-demod-raw] [--albedo-eps E] [--interior-eps E]
+//                 [--dump PREFIX] [--threads N] ...
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -25,6 +27,7 @@
 #include <vector>
 
 #include "renderer/denoise/frame_denoise.h"
+#include "renderer/denoise/kernels.h"
 #include "renderer/output/exr_writer.h"
 
 using namespace md3r;
@@ -120,6 +123,52 @@ void print_frame(const std::string& name, const Region raw[7], const Region den[
                 halves[4].rms() / 2);
 }
 
+// --dump PREFIX: per frame, PREFIX<f>.bin with, per pixel, 24 floats: ref RGB, noisy RGB, denoised
+// RGB, ref albedo RGB, the frame's albedo halves' mean RGB, Z, the frame's normal halves' mean xyz,
+// character, edge, the prefiltered albedo RGB (for offline analysis of where the error is).
+void dump_frame(const std::string& path, const FrameImage& ref, const FrameImage& img, const std::vector<bool>& character,
+                const std::vector<bool>& edge) {
+    const size_t n = static_cast<size_t>(ref.width) * ref.height;
+    std::vector<float> out(n * 24, 0.0f);
+    auto put = [&](int slot, const FrameImage& im, const std::string& name) {
+        const OutputChannel* c = im.find(name);
+        for (size_t i = 0; c && i < n; ++i) out[i * 24 + slot] = c->data[i];
+    };
+    auto put_mean = [&](int slot, const std::string& a, const std::string& b) {
+        const OutputChannel *x = img.find(a), *y = img.find(b);
+        for (size_t i = 0; x && y && i < n; ++i) out[i * 24 + slot] = 0.5f * (x->data[i] + y->data[i]);
+    };
+    const char* rgb[] = {"R", "G", "B"};
+    for (int c = 0; c < 3; ++c) {
+        put(c, ref, rgb[c]);
+        put(3 + c, img, std::string("noisy.") + rgb[c]);
+        put(6 + c, img, rgb[c]);
+        put(9 + c, ref, std::string("albedo.") + rgb[c]);
+        put_mean(12 + c, std::string("half0.albedo.") + rgb[c], std::string("half1.albedo.") + rgb[c]);
+        put_mean(16 + c, std::string("half0.N.") + "xyz"[c], std::string("half1.N.") + "xyz"[c]);
+    }
+    put(15, img, "Z");
+    {  // the prefiltered albedo, as prefiltered_features computes it (denoise.cpp)
+        using namespace denoise_detail;
+        Plane a(ref.width, ref.height, 3), b(ref.width, ref.height, 3);
+        for (int c = 0; c < 3; ++c) {
+            const OutputChannel *x = img.find(std::string("half0.albedo.") + rgb[c]),
+                                *y = img.find(std::string("half1.albedo.") + rgb[c]);
+            for (size_t i = 0; x && y && i < n; ++i) a.v[i * 3 + c] = x->data[i], b.v[i * 3 + c] = y->data[i];
+        }
+        const DenoiseOptions o;
+        const Plane m = mean_of(a, b), v = half_variance(a, b, o.threads, 0.5f);
+        const Plane f = nlmeans(m, m, v, o.feature_radius, 1, o.feature_k, o.threads);
+        for (size_t i = 0; i < n; ++i)
+            for (int c = 0; c < 3; ++c) out[i * 24 + 21 + c] = f.v[i * 3 + c];
+    }
+    for (size_t i = 0; i < n; ++i) out[i * 24 + 19] = character[i], out[i * 24 + 20] = edge[i];
+    if (FILE* fp = std::fopen(path.c_str(), "wb")) {
+        std::fwrite(out.data(), sizeof(float), out.size(), fp);
+        std::fclose(fp);
+    }
+}
+
 bool g_zero_motion = false;  // --zero-motion: the neighbours deliberately mis-registered
 
 // Frame f of the sequence denoised with its list neighbours f - 1 and f + 1 (those that exist).
@@ -139,6 +188,7 @@ Expected<void> denoise_temporally(std::vector<FrameImage>& frames, const std::ve
 struct BenchArgs {
     DenoiseOptions opt;
     bool temporal = false;
+    std::string dump;
     std::vector<std::string> files;
 };
 
@@ -161,6 +211,9 @@ BenchArgs parse_args(int argc, char** argv) {
         else if (a == "--feature-radius") opt.feature_radius = std::stoi(next());
         else if (a == "--feature-k") opt.feature_k = std::stof(next());
         else if (a == "--no-demod") opt.demodulate = false;
+        else if (a == "--no-demod-raw") opt.demod_raw_albedo = false;
+        else if (a == "--albedo-eps") opt.albedo_eps = std::stof(next());
+        else if (a == "--interior-eps") opt.interior_albedo_eps = std::stof(next());
         else if (a == "--no-feature-weights") opt.feature_weights = false;
         else if (a == "--no-blend") opt.blend = false;
         else if (a == "--blend-radius") opt.blend_radius = std::stoi(next());
@@ -171,6 +224,7 @@ BenchArgs parse_args(int argc, char** argv) {
         else if (a == "--temporal") temporal = true;
         else if (a == "--temporal-radius") opt.temporal_radius = std::stoi(next());
         else if (a == "--zero-motion") g_zero_motion = true;
+        else if (a == "--dump") args.dump = next();
         else files.push_back(a);
     }
     return args;
@@ -223,6 +277,7 @@ int main(int argc, char** argv) {
         Region halves[7];  // (half0 - half1) / 2: the noise the halves predict for the noisy beauty
         compare(img, "half0.", img, "half1.", character, halves, &edge);
         print_frame(files[f + 1], raw, den, halves, wall, cpu);
+        if (!args.dump.empty()) dump_frame(args.dump + std::to_string(f) + ".bin", ref, img, character, edge);
     }
     if (frames.size() > 1) {
         Region raw[7], den[7];
