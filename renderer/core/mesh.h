@@ -40,7 +40,7 @@ struct TriangleMesh {
     // normals[k]: shading normals for time step k (world space, unit). Empty: use geometric normal.
     std::vector<std::vector<vec3>> normals;
     // Positions (laid out as positions[k]) at the shutter centres of the previous and the next frame,
-    // for the motion vectors (docs/aovs.md); not traced. Empty: the mesh does not move between frames.
+    // for the motion vectors (docs/aovs.md); not traced. Empty (or short): taken as not moving.
     std::array<std::vector<float>, 2> frame_positions;
     std::vector<vec2> uvs;                       // empty if untextured
     uint32_t material = 0;                       // index into the scene's material table
@@ -58,7 +58,11 @@ struct TriangleMesh {
         const float* p = positions[step].data() + 3 * v;
         return {p[0], p[1], p[2]};
     }
-    bool moves_between_frames() const { return !frame_positions[0].empty(); }
+    // True when frame_positions[which] holds every vertex (written for that neighbour frame).
+    bool has_frame_positions(int which) const {
+        return num_vertices > 0 && frame_positions[static_cast<size_t>(which)].size() >= 3 * static_cast<size_t>(num_vertices);
+    }
+    bool moves_between_frames() const { return has_frame_positions(0) || has_frame_positions(1); }
     void set_position(int step, uint32_t v, const vec3& p) {
         float* q = positions[step].data() + 3 * v;
         q[0] = p.x; q[1] = p.y; q[2] = p.z;

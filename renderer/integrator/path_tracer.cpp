@@ -217,8 +217,8 @@ void record_motion(const Camera& cam, const TriangleMesh& m, const SurfaceHit& s
         vec2 here, there;
         if (!cam.project(mesh_point_at_time(m, sh.prim, sh.b1, sh.b2, 0.5f), 0.5f, here)) return;
         for (int which = 0; which < 2; ++which) {
-            const vec3 p = m.moves_between_frames() ? mesh_point_in(m, m.frame_positions[which], sh.prim, sh.b1, sh.b2)
-                                                    : sh.p;
+            const vec3 p = m.has_frame_positions(which) ? mesh_point_in(m, m.frame_positions[which], sh.prim, sh.b1, sh.b2)
+                                                        : sh.p;
             if (cam.project_at_neighbour(p, which, there))
                 (which == 1 ? out.forward : out.backward) = vec2(there.x - here.x, here.y - there.y);
         }
