@@ -72,24 +72,41 @@ DenoiseOptions old_demodulation() {  // before the fourth round: prefiltered alb
     return o;
 }
 
+// RMSE against the truth of the raw mean, the denoised frame and the frame denoised the old way.
+struct Errors {
+    double raw = 0.0, now = 0.0, before = 0.0;
+};
+
+Errors errors_of(const Frame& f, const char* what) {
+    auto now = denoise(f.in);
+    auto before = denoise(f.in, old_demodulation());
+    EXPECT_TRUE(now && before);
+    if (!now || !before) return {};
+    const int w = f.in.width;
+    const Errors e{rmse(raw_of(f.in), f.truth, w), rmse(now->color, f.truth, w), rmse(before->color, f.truth, w)};
+    std::cout << "[ measured ] " << what << ": RMSE raw " << e.raw << " denoised " << e.now << " (before " << e.before
+              << ")\n";
+    return e;
+}
+
+// A w x h texture of independent uniform values: channel c in [lo[c], hi[c]].
+std::vector<Rgb> random_texture(int w, int h, const Rgb& lo, const Rgb& hi) {
+    std::mt19937 rng(3);
+    std::vector<Rgb> t(static_cast<size_t>(w) * h);
+    for (Rgb& v : t)
+        for (int c = 0; c < 3; ++c) v[c] = std::uniform_real_distribution<float>(lo[c], hi[c])(rng);
+    return t;
+}
+
 TEST(DenoiseDemod, NearBlackChannelOfATextureIsFilteredAcrossTheTexture) {
     // The teal parts of a skin: red albedo varying per pixel in [0, 0.03] (close enough for the
     // albedo kernel), green and blue flat. With eps 0.01 the demodulated red a / (a + eps) L swings
     // between 0 and 0.75 L, which the patch distance (over all channels) reads as detail.
-    std::mt19937 rng(3);
-    std::uniform_real_distribution<float> u(0.0f, 0.03f);
-    std::vector<Rgb> texture(64 * 48);
-    for (Rgb& t : texture) t = {u(rng), 0.5f, 0.6f};
-    const auto tex = [&](int x, int y) { return texture[static_cast<size_t>(y) * 64 + x]; };
-    const Frame f = make(64, 48, tex, 0.0f, 0.1f, 5);
-    auto now = denoise(f.in);
-    auto before = denoise(f.in, old_demodulation());
-    ASSERT_TRUE(now && before);
-    const double raw = rmse(raw_of(f.in), f.truth, 64), a = rmse(now->color, f.truth, 64),
-                 b = rmse(before->color, f.truth, 64);
-    std::cout << "[ measured ] near-black texture channel: RMSE raw " << raw << " denoised " << a << " (before " << b
-              << ")\n";
-    // Measured 2.7x less error than raw, 0.47x the old demodulation's (2.5x / 0.7x demanded).
+    const std::vector<Rgb> texture = random_texture(64, 48, {0.0f, 0.5f, 0.6f}, {0.03f, 0.5f, 0.6f});
+    const Frame f = make(64, 48, [&](int x, int y) { return texture[static_cast<size_t>(y) * 64 + x]; }, 0.0f, 0.1f, 5);
+    const Errors e = errors_of(f, "near-black texture channel");
+    const double raw = e.raw, a = e.now, b = e.before;
+    // Measured 2.6x less error than raw, 0.49x the old demodulation's (2.5x / 0.7x demanded).
     EXPECT_LT(a, raw / 2.5);
     EXPECT_LT(a, 0.7 * b) << "the interior eps must help on a near-black channel";
 }
@@ -99,18 +116,10 @@ TEST(DenoiseDemod, TextureNoiseSharedByColourAndAlbedoIsNoWorse) {
     // albedo prefilter hardly blurs (the texture's steps are larger than its noise), so the raw
     // albedo's gain on bench-still (a prefilter that blurs a minified skin) does not show: measured
     // 0.99x the old demodulation's error. A guard that the raw divisor costs nothing (<= 1.005x).
-    std::mt19937 rng(3);
-    std::uniform_real_distribution<float> u(0.2f, 0.8f);
-    std::vector<Rgb> texture(64 * 48);
-    for (Rgb& t : texture) t = {u(rng), u(rng), u(rng)};
-    const auto tex = [&](int x, int y) { return texture[static_cast<size_t>(y) * 64 + x]; };
-    const Frame f = make(64, 48, tex, 0.03f, 0.05f, 9);
-    auto now = denoise(f.in);
-    auto before = denoise(f.in, old_demodulation());
-    ASSERT_TRUE(now && before);
-    const double raw = rmse(raw_of(f.in), f.truth, 64), a = rmse(now->color, f.truth, 64),
-                 b = rmse(before->color, f.truth, 64);
-    std::cout << "[ measured ] shared texture noise: RMSE raw " << raw << " denoised " << a << " (before " << b << ")\n";
+    const std::vector<Rgb> texture = random_texture(64, 48, {0.2f, 0.2f, 0.2f}, {0.8f, 0.8f, 0.8f});
+    const Frame f = make(64, 48, [&](int x, int y) { return texture[static_cast<size_t>(y) * 64 + x]; }, 0.03f, 0.05f, 9);
+    const Errors e = errors_of(f, "shared texture noise");
+    const double raw = e.raw, a = e.now, b = e.before;
     EXPECT_LT(a, 1.005 * b);
     EXPECT_LT(a, raw / 1.25);
 }
