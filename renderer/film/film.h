@@ -8,9 +8,9 @@
 // Output channels: R,G,B,A (half; RGB premultiplied by coverage as usual for EXR), albedo.R/G/B
 // (half), N.x/N.y/N.z (half, world space, renormalised mean), Z (float, camera-space distance
 // along the view axis; kBackgroundDepth where no sample hit), id.object/id.part/id.surface
-// (float, id + 1, 0 = background), forward.u/v and backward.u/v (float, pixels to the next / previous frame, +v up,
-// Nuke's motion layer); with adaptive sampling also spp (float, camera samples the pixel
-// received). docs/aovs.md is the reference for these conventions.
+// (float, id + 1, 0 = background), forward.u/v and backward.u/v (float, pixels to the next /
+// previous frame, +v up, Nuke's motion layer); with adaptive sampling also spp (float, camera
+// samples the pixel received). docs/aovs.md is the reference for these conventions.
 // With half-buffers on (the denoiser's input, renderer/denoise) append_half_channels adds
 // half0.R/G/B, half1.R/G/B (float), half0.albedo.R/G/B, half1.albedo.R/G/B, half0.N.x/y/z,
 // half1.N.x/y/z (half): the same weighted means over the camera samples of even (half0) and odd

@@ -203,22 +203,21 @@ int nee_count(const LightSelector& selector, const LightList& lights) {
 }
 
 // Film motion of the first hit's surface point, pixels with +y up (docs/aovs.md). With the camera's
-// neighbour poses (the per-frame step sets them) it is the displacement from where the point is
-// seen at this frame's shutter centre to where it is seen at the next (forward) and the previous
-// (backward) frame's; without them, the
-// displacement across the shutter per frame of shutter, taken as linear (backward = -forward), and
-// none for an instantaneous shutter.
+// neighbour poses (the per-frame step sets them): the displacement from where the point is seen at
+// this frame's shutter centre to where it is seen at the next (forward) and the previous (backward)
+// frame's, whatever the sample's own time. Without them: the displacement across the shutter per
+// frame of shutter, taken as linear (backward = -forward), none for an instantaneous shutter.
 void record_motion(const Camera& cam, const TriangleMesh& m, const SurfaceHit& sh, FilmSample& out) {
     const int K = std::max(m.time_steps(), 1);
     if (cam.neighbour_poses) {
         if (!m.moves_between_frames() && cam.still_between_frames()) return;  // exactly 0
-        // From where the point is seen at the shutter centre (the frame's own time), whatever
-        // the sample's time.
+        const vec3 centre = mesh_point_at_time(m, sh.prim, sh.b1, sh.b2, 0.5f);
         vec2 here, there;
-        if (!cam.project(mesh_point_at_time(m, sh.prim, sh.b1, sh.b2, 0.5f), 0.5f, here)) return;
+        if (!cam.project(centre, 0.5f, here)) return;
         for (int which = 0; which < 2; ++which) {
+            // A mesh without that neighbour's positions is taken as still between frames.
             const vec3 p = m.has_frame_positions(which) ? mesh_point_in(m, m.frame_positions[which], sh.prim, sh.b1, sh.b2)
-                                                        : sh.p;
+                                                        : centre;
             if (cam.project_at_neighbour(p, which, there))
                 (which == 1 ? out.forward : out.backward) = vec2(there.x - here.x, here.y - there.y);
         }
