@@ -207,10 +207,11 @@ int nee_count(const LightSelector& selector, const LightList& lights) {
 // this frame's shutter centre to where it is seen at the next (forward) and the previous (backward)
 // frame's, whatever the sample's own time. Without them: the displacement across the shutter per
 // frame of shutter, taken as linear (backward = -forward), none for an instantaneous shutter.
-void record_motion(const Camera& cam, const TriangleMesh& m, const SurfaceHit& sh, FilmSample& out) {
+// `camera_still`: Camera::still_between_frames, taken once per frame (TraceContext).
+void record_motion(const Camera& cam, bool camera_still, const TriangleMesh& m, const SurfaceHit& sh, FilmSample& out) {
     const int K = std::max(m.time_steps(), 1);
     if (cam.neighbour_poses) {
-        if (!m.moves_between_frames() && cam.still_between_frames()) return;  // exactly 0
+        if (!m.moves_between_frames() && camera_still) return;  // exactly 0
         const vec3 centre = mesh_point_at_time(m, sh.prim, sh.b1, sh.b2, 0.5f);
         vec2 here, there;
         if (!cam.project(centre, 0.5f, here)) return;
@@ -235,7 +236,8 @@ void record_motion(const Camera& cam, const TriangleMesh& m, const SurfaceHit& s
 }
 
 // First-hit AOVs of the camera sample.
-void record_first_hit(const RenderScene& scene, const SurfaceHit& sh, const vec3& albedo, float time, FilmSample& out) {
+void record_first_hit(const TraceContext& ctx, const SurfaceHit& sh, const vec3& albedo, float time, FilmSample& out) {
+    const RenderScene& scene = *ctx.scene;
     out.hit = true;
     out.alpha = 1.0f;
     out.albedo = albedo;
@@ -246,7 +248,7 @@ void record_first_hit(const RenderScene& scene, const SurfaceHit& sh, const vec3
     out.ids[1] = static_cast<float>(m.part_id + 1u);
     out.ids[2] = static_cast<float>(m.surface_id + 1u);
     for (int l = 0; l < 3; ++l) out.crypto[l] = m.crypto[l];
-    record_motion(scene.camera, m, sh, out);
+    record_motion(scene.camera, ctx.camera_still, m, sh, out);
 }
 
 // The next-event samples of a vertex, the one loop both estimators below share: every light (few
@@ -467,7 +469,7 @@ FilmSample trace_camera_sample(const TraceContext& ctx, const CameraRay& cr, con
         const vec3 base_rgb = vec3(sr.base);
         const vec3 wo_world = -ray.dir;
         sh.n = visible_shading_normal(sh.n, sh.ng, wo_world);
-        if (depth == 0) record_first_hit(scene, sh, base_rgb, time, out);
+        if (depth == 0) record_first_hit(ctx, sh, base_rgb, time, out);
         if (mat.unlit) {
             st.emit(mat.light_group, st.beta * base_rgb);
             break;

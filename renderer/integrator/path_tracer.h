@@ -28,6 +28,7 @@ struct TraceContext {
     bool transparent_background = false; // camera rays that escape add nothing (transparent film, catcher)
     float diff_scale = 1.0f;  // ray-differential scale (1/sqrt(spp), >= 1/8)
     bool light_groups = false; // split the radiance by light group into FilmSample::groups
+    bool camera_still = true;  // Camera::still_between_frames (a static mesh's motion is then exactly 0)
 };
 
 // The shading normal n if it faces wo (cos >= 0.01), else n bent towards wo in the plane of n and

@@ -155,6 +155,7 @@ TraceContext trace_context_of(const RenderScene& local, const RenderSettings& se
     // A shadow catcher's frame is a premultiplied layer for a plate: the background is empty.
     ctx.transparent_background = settings.transparent_film || any_shadow_catcher(local);
     ctx.light_groups = !local.light_groups.empty();
+    ctx.camera_still = local.camera.still_between_frames();
     ctx.diff_scale = std::max(0.125f, 1.0f / std::sqrt(static_cast<float>(settings.spp)));
     return ctx;
 }

@@ -13,12 +13,8 @@ vec3 mesh_point_at_step(const TriangleMesh& m, uint32_t prim, float b1, float b2
 }
 
 vec3 mesh_point_at_time(const TriangleMesh& m, uint32_t prim, float b1, float b2, float t) {
-    const int K = m.time_steps();
-    if (K <= 1) return mesh_point_at_step(m, prim, b1, b2, 0);
-    const float s = std::clamp(t, 0.0f, 1.0f) * static_cast<float>(K - 1);
-    const int i = std::min(static_cast<int>(s), K - 2);
-    const float f = s - static_cast<float>(i);
-    return glm::mix(mesh_point_at_step(m, prim, b1, b2, i), mesh_point_at_step(m, prim, b1, b2, i + 1), f);
+    const GridLerp s = grid_lerp(t, std::max(m.time_steps(), 1));  // the steps make_surface_hit lerps
+    return glm::mix(mesh_point_at_step(m, prim, b1, b2, s.i0), mesh_point_at_step(m, prim, b1, b2, s.i1), s.f);
 }
 
 vec3 mesh_point_in(const TriangleMesh& m, const std::vector<float>& positions, uint32_t prim, float b1, float b2) {
