@@ -1,10 +1,12 @@
 // renderer/cli/cmd_render.cpp — `md3render render scene.toml [--frames 1-120] ...`: the main job.
 // Parses the scene (all errors at once, exit 2), loads every asset once, then renders the frames
 // in order through the farm module's batch runner (skip-existing/resume, progress lines, exit
-// codes, stats sidecars); each frame's EXR (+ PNG preview) is written through a temp file + rename;
+// codes, stats sidecars); each frame's EXR (+ PNG preview) is written through a temp file + rename,
+// on the runner's writer thread while the next frame renders;
 // at the end `<output folder>/report.html` (unless --no-report) shows the folder's batch.
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "loaders/scene/scene_parser.h"
@@ -146,10 +148,13 @@ FrameRenderProgressFn frame_renderer(Shot& shot, const SceneDesc& desc, const Fr
         out.keep_alpha = keep_alpha;
         out.over_backdrop = over_backdrop;
         out.view = desc.output.view == SceneView::Filmic ? ViewTransform::Filmic : ViewTransform::Standard;
-        if (auto r = write_frame_outputs(*img, out); !r) return fail(r.error());
         FrameJobResult res = job_result(stats, shot.settings.spp, desc.render);
         res.pose_ms = shot.state->last_pose_ms();
         res.bvh_ms = shot.state->accel() ? shot.state->accel()->stats().last_commit_ms : 0.0;
+        // Encoded while the next frame renders (the batch runner waits for it before the frame counts).
+        res.write_outputs = [image = std::make_shared<const FrameImage>(std::move(*img)), out] {
+            return write_frame_outputs(*image, out);
+        };
         return res;
     };
 }

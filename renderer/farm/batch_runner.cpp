@@ -13,7 +13,9 @@
 #include <cstdio>
 #include <cstring>
 #include <ctime>
+#include <future>
 #include <iostream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -308,6 +310,17 @@ Expected<FrameJobResult> guarded_render(const FrameRenderProgressFn& render, int
     }
 }
 
+// A deferred write (FrameJobResult::write_outputs), exceptions turned into errors.
+Expected<void> guarded_write(const std::function<Expected<void>()>& write) {
+    try {
+        return write();
+    } catch (const std::exception& ex) {
+        return fail(SourceLoc{}, std::string("exception while writing: ") + ex.what());
+    } catch (...) {
+        return fail(SourceLoc{}, "unknown exception while writing");
+    }
+}
+
 // The batch's exit status (docs/farm.md): signal, hard failure, transient failure, missing frames.
 int batch_status(const BatchSummary& sum, size_t total, bool cancelled, bool hard_failure, bool transient) {
     if (cancelled) return g_signal != 0 ? 128 + g_signal : 130;
@@ -345,13 +358,33 @@ public:
     int run();
 
 private:
+    // A rendered frame whose outputs a thread of its own is writing while the next frame renders.
+    struct PendingWrite {
+        FrameOutcome oc;
+        std::vector<fs::path> outs;
+        std::string count, main_out;
+        FrameJobResult res;
+        double secs = 0.0, cpu = 0.0;  // the frame's wall and CPU time until its write was handed off
+        std::future<Expected<void>> written;
+    };
+
     // Returns false when the batch stops after this frame.
     bool process_frame(size_t idx);
-    void render_one(FrameOutcome& oc, const std::vector<fs::path>& outs, const std::string& count, const std::string& main_out);
+    // Renders the frame; true when its outcome is settled (false: its outputs are being written).
+    bool render_one(FrameOutcome& oc, const std::vector<fs::path>& outs, const std::string& count, const std::string& main_out);
+    void hand_off_write(FrameOutcome& oc, const std::vector<fs::path>& outs, const std::string& count,
+                        const std::string& main_out, FrameJobResult res, double secs, double cpu);
+    // Waits for the pending write (if any), then settles that frame like a synchronous one.
+    void settle_pending_write();
+    void conclude_frame(FrameOutcome& oc, Expected<FrameJobResult> r, const std::vector<fs::path>& outs,
+                        const std::string& count, const std::string& main_out, double secs, double cpu);
     void record_rendered(FrameOutcome& oc, const FrameJobResult& res, double secs, const std::string& count,
                          const std::string& main_out);
     void record_failure(FrameOutcome& oc, const Error& e);
     void finish_frame(const FrameOutcome& oc);
+    bool stopping_after_failure() const { return (hard_failure_ || transient_) && !opt_.keep_going; }
+
+    std::optional<PendingWrite> pending_;
 
     const BatchOptions& opt_;
     const FrameRenderProgressFn& render_;
@@ -378,6 +411,7 @@ int BatchRun::run() {
         }
         if (!process_frame(idx)) break;
     }
+    settle_pending_write();  // the last frame's outputs (also after a stop: the frame was rendered)
     sum_.total_seconds = std::chrono::duration<double>(steady::now() - batch_start).count();
     for (size_t i = sum_.frames.size(); i < total_; ++i)
         sum_.frames.push_back(FrameOutcome{opt_.frames[i], FrameOutcome::State::Pending, 0.0, {}});
@@ -420,8 +454,7 @@ bool BatchRun::process_frame(size_t idx) {
             return opt_.keep_going;
         }
     }
-    render_one(oc, outs, count, main_out);
-    finish_frame(oc);
+    if (render_one(oc, outs, count, main_out)) finish_frame(oc);
     if (cancelled_ || cancel_.load()) {
         cancelled_ = true;
         return false;
@@ -429,7 +462,7 @@ bool BatchRun::process_frame(size_t idx) {
     return !(hard_failure_ || transient_) || opt_.keep_going;
 }
 
-void BatchRun::render_one(FrameOutcome& oc, const std::vector<fs::path>& outs, const std::string& count,
+bool BatchRun::render_one(FrameOutcome& oc, const std::vector<fs::path>& outs, const std::string& count,
                           const std::string& main_out) {
     const int frame = oc.frame;
     progress_.clear_bar();
@@ -443,6 +476,47 @@ void BatchRun::render_one(FrameOutcome& oc, const std::vector<fs::path>& outs, c
     const double cpu = process_cpu_seconds() - cpu0;
     oc.seconds = secs;
     progress_.frame_ended();
+    settle_pending_write();  // the previous frame's outputs, written while this one rendered
+    if (r && r->write_outputs) {
+        if (stopping_after_failure()) {  // the previous frame failed to write: the batch stops here
+            err_ << "md3render: frame " << frame << " not written (an earlier frame failed)" << std::endl;
+            return true;
+        }
+        hand_off_write(oc, outs, count, main_out, std::move(*r), secs, cpu);
+        return false;
+    }
+    conclude_frame(oc, std::move(r), outs, count, main_out, secs, cpu);
+    return true;
+}
+
+void BatchRun::hand_off_write(FrameOutcome& oc, const std::vector<fs::path>& outs, const std::string& count,
+                              const std::string& main_out, FrameJobResult res, double secs, double cpu) {
+    PendingWrite p{oc, outs, count, main_out, std::move(res), secs, cpu, {}};
+    p.written = std::async(std::launch::async, [write = std::move(p.res.write_outputs)] { return guarded_write(write); });
+    pending_ = std::move(p);
+}
+
+void BatchRun::settle_pending_write() {
+    if (!pending_) return;
+    PendingWrite p = std::move(*pending_);
+    pending_.reset();
+    // The time spent waiting here is the part of the write the next render did not hide: it is this
+    // frame's, so the frames' seconds still add up to the batch's wall time.
+    const auto t0 = steady::now();
+    const double cpu0 = process_cpu_seconds();
+    Expected<void> written = p.written.get();
+    p.secs += std::chrono::duration<double>(steady::now() - t0).count();
+    p.cpu += process_cpu_seconds() - cpu0;
+    p.oc.seconds = p.secs;
+    Expected<FrameJobResult> r = written ? Expected<FrameJobResult>(std::move(p.res)) : Expected<FrameJobResult>(fail(written.error()));
+    conclude_frame(p.oc, std::move(r), p.outs, p.count, p.main_out, p.secs, p.cpu);
+    finish_frame(p.oc);
+}
+
+// A frame whose render (and write) returned: its sidecar, then its outcome recorded.
+void BatchRun::conclude_frame(FrameOutcome& oc, Expected<FrameJobResult> r, const std::vector<fs::path>& outs,
+                              const std::string& count, const std::string& main_out, double secs, double cpu) {
+    const int frame = oc.frame;
     if (r) {
         FrameJobResult& res = *r;
         if (res.mrays_per_s <= 0.0 && res.rays > 0 && (res.seconds > 0 || secs > 0))

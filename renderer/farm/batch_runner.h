@@ -9,7 +9,7 @@
 //       Transient); Slurm's RequeueExit=75 requeues such a task. A hard failure (1) wins over 75.
 //       Permission errors (EACCES, EPERM, EROFS) are permanent: requeueing cannot fix them.
 //   130 / 143  stopped by SIGINT / SIGTERM (128 + signal) after the frame in flight finished or
-//       abandoned itself (the callback sees `cancel`). A second signal exits at once (128 + signal);
+//       abandoned itself (the callback sees `cancel`) and the outputs being written were written. A second signal exits at once (128 + signal);
 //       atomic writes still leave no partial frame, only a temp file cleaned at the next start.
 #pragma once
 
@@ -36,10 +36,16 @@ struct FrameJobResult {
     double mean_spp = 0.0;          // camera samples per pixel traced (< spp with adaptive sampling; 0: unknown)
     double pose_ms = 0.0;           // posing every character for the frame (all time samples), ms
     double bvh_ms = 0.0;            // the accel's per-frame commit (BVH refit or build), ms
+    // The frame's outputs still to write (atomically), or empty when the callback wrote them. The
+    // runner calls it on a thread of its own while the next frame renders (encoding off the critical
+    // path), then writes the sidecar: the frame counts as rendered only once both succeeded. It must
+    // own what it writes (the next frame's render does not wait for it).
+    std::function<Expected<void>()> write_outputs;
 };
 
-// Renders AND writes one frame's outputs atomically; returns an Error on failure. It should poll
-// `cancel` (set by SIGINT/SIGTERM) and may return early with an error when it is set.
+// Renders one frame and writes its outputs atomically, itself or through write_outputs (above);
+// returns an Error on failure. It should poll `cancel` (set by SIGINT/SIGTERM) and may return early
+// with an error when it is set.
 using FrameRenderFn = std::function<Expected<FrameJobResult>(int frame, const std::atomic<bool>& cancel)>;
 // Progress inside the frame in flight (samples or tiles done of total); may be called from any one
 // thread at a time (the integrator serialises its callback).

@@ -14,10 +14,8 @@ namespace md3r {
 namespace {
 
 // SceneCameraMode::Framed: a three-quarter view from the characters' front left, slightly above,
-// at the distance where their bounding sphere (as posed at time step 0) fills the fov.
-CameraState framed_camera(const ShotState& state, const SceneCamera& cam, float aperture_radius) {
-    vec3 lo, hi;
-    state.character_bounds(lo, hi);
+// at the distance where the sphere around their bounds [lo, hi] (as posed at time step 0) fills the fov.
+CameraState framed_camera(vec3 lo, vec3 hi, const SceneCamera& cam, float aperture_radius) {
     const vec3 centre = 0.5f * (lo + hi);
     const float radius = 0.5f * glm::length(hi - lo);
     const float fov = cam.fov_deg;
@@ -44,10 +42,17 @@ Expected<PreparedFrame> prepare_frame(Shot& shot, int frame) {
     RenderScene& scene = shot.state->scene();
     scene.camera.poses.clear();
     if (shot.desc.camera.mode == SceneCameraMode::Framed) {
-        // Framed on this frame's pose: the camera is taken as still between frames.
-        out.mid = framed_camera(*shot.state, shot.desc.camera, shot.camera.aperture_radius);
+        // Framed on this frame's pose, still within the frame; framed on theirs at the neighbours,
+        // so the motion vectors hold the camera's own move between frames.
+        vec3 lo, hi;
+        shot.state->character_bounds(lo, hi);
+        out.mid = framed_camera(lo, hi, shot.desc.camera, shot.camera.aperture_radius);
         scene.camera.poses.assign(static_cast<size_t>(clock.time_samples), out.mid.pose);
-        scene.camera.neighbour_poses = std::array<CameraPose, 2>{out.mid.pose, out.mid.pose};
+        std::array<CameraPose, 2> around{out.mid.pose, out.mid.pose};
+        for (int i = 0; i < 2; ++i)
+            if (shot.state->character_bounds_at_neighbour(i, lo, hi))
+                around[static_cast<size_t>(i)] = framed_camera(lo, hi, shot.desc.camera, shot.camera.aperture_radius).pose;
+        scene.camera.neighbour_poses = around;
     } else {
         for (double f : clock.sample_frames(frame)) scene.camera.poses.push_back(shot.camera_at(f).pose);
         out.mid = shot.camera_at(centre);

@@ -227,4 +227,23 @@ bool ShotState::character_bounds(vec3& lo, vec3& hi) const {
     return any;
 }
 
+bool ShotState::character_bounds_at_neighbour(int which, vec3& lo, vec3& hi) const {
+    lo = vec3(1e30f);
+    hi = vec3(-1e30f);
+    bool any = false;
+    for (auto& c : characters_)
+        for (auto& b : c->meshes.surfaces) {
+            if (b.mesh->num_vertices == 0) continue;
+            if (!b.mesh->has_frame_positions(which)) return false;
+            const std::vector<float>& p = b.mesh->frame_positions[static_cast<size_t>(which)];
+            for (uint32_t v = 0; v < b.mesh->num_vertices; ++v) {
+                const vec3 q(p[3 * v], p[3 * v + 1], p[3 * v + 2]);
+                lo = glm::min(lo, q);
+                hi = glm::max(hi, q);
+                any = true;
+            }
+        }
+    return any;
+}
+
 }  // namespace md3r

@@ -69,6 +69,9 @@ public:
     const Accel* accel() const { return accel_.get(); }
     // World-space bounds of every character at time step 0 (after update).
     bool character_bounds(vec3& lo, vec3& hi) const;
+    // The same at the previous (0) or the next (1) frame's shutter centre (update's neighbour_ms);
+    // false when a character mesh has no such positions.
+    bool character_bounds_at_neighbour(int which, vec3& lo, vec3& hi) const;
 
     // A virtual image path decoded once (linear, straight alpha); nullptr (with a warning) on failure
     // or when it would take the shot's textures past the pixel budget.

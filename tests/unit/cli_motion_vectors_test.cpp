@@ -66,6 +66,28 @@ TEST(ShotMotion, FrameNeighboursAreTheAdjacentFramesPoses) {
     }
 }
 
+TEST(ShotMotion, AFramedCamerasNeighboursAreTheAdjacentFramesFraming) {
+    // The three-quarter view `preview` builds follows the running character's bounds, so it moves
+    // between frames; its neighbour poses must be what frames 4 and 6 frame, not this frame's.
+    MD3R_REQUIRE_BASEOA();
+    auto desc = parse_scene(kOrbitScene, "orbit.toml", std::filesystem::temp_directory_path());
+    ASSERT_TRUE(desc.ok()) << desc.error().str();
+    desc->camera.mode = SceneCameraMode::Framed;
+    std::vector<Error> errors;
+    auto shot = build_shot(*desc, errors);
+    ASSERT_TRUE(errors.empty()) << errors.front().str();
+    ASSERT_TRUE(prepare_frame(*shot, 5).ok());
+    const Camera& cam = shot->state->scene().camera;
+    ASSERT_TRUE(cam.neighbour_poses.has_value());
+    const std::array<CameraPose, 2> neighbours = *cam.neighbour_poses;
+    const CameraPose here = cam.poses.at(0);
+    for (int which = 0; which < 2; ++which) {
+        ASSERT_TRUE(prepare_frame(*shot, which == 0 ? 4 : 6).ok());
+        EXPECT_TRUE(same(cam.poses.at(0), neighbours[which])) << which;
+        EXPECT_FALSE(same(here, neighbours[which])) << which;  // the framing moved
+    }
+}
+
 namespace {
 
 // Renders frames 5 and 6 of the orbit (with `sets`) and checks that on the static ground frame 5's

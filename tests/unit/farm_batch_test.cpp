@@ -1,5 +1,6 @@
 // tests/unit/farm_batch_test.cpp — the batch loop with a fake renderer: skip-existing, exit codes,
-// progress lines, stats sidecars, cancel by flag and by a real SIGTERM.
+// progress lines, stats sidecars, cancel by flag and by a real SIGTERM, outputs written while the
+// next frame renders.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -7,7 +8,10 @@
 #include <cerrno>
 #include <cstring>
 #include <algorithm>
+#include <chrono>
 #include <fstream>
+#include <future>
+#include <thread>
 #include <set>
 #include <regex>
 #include <sstream>
@@ -51,7 +55,21 @@ struct Fixture {
             return FrameJobResult{0.5, 16, 2000000, 0.0};
         };
     }
+    // Writes "frame N" atomically, as a deferred write (FrameJobResult::write_outputs).
+    Expected<void> write_now(int f) {
+        return write_file_atomic(out(f), [f](const fs::path& tmp) -> Expected<void> {
+            std::ofstream(tmp) << "frame " << f;
+            return {};
+        });
+    }
+    fs::path sidecar(int f) const { return fs::path(out(f)) += ".json"; }
 };
+
+FrameJobResult deferred(std::function<Expected<void>()> write) {
+    FrameJobResult r{0.5, 16, 2000000, 0.0};
+    r.write_outputs = std::move(write);
+    return r;
+}
 
 TEST(FarmBatch, RendersEveryFrameInOrderAndExitsZero) {
     Fixture fx("farm_batch_all", {3, 1, 2});
@@ -333,6 +351,103 @@ TEST(FarmBatch, SigtermSetsTheCancelFlagAndExits143) {
     struct sigaction sa {};
     sigaction(SIGTERM, nullptr, &sa);
     EXPECT_EQ(sa.sa_handler, SIG_DFL);
+}
+
+TEST(FarmBatch, DeferredWritesRunWhileTheNextFrameRenders) {
+    Fixture fx("farm_batch_overlap", {1, 2, 3});
+    std::promise<void> frame2_started;
+    std::shared_future<void> started = frame2_started.get_future().share();
+    bool overlapped = false, sidecar_before_outputs = false;
+    BatchSummary sum;
+    fx.opt.summary = &sum;
+    const int status = run_batch(fx.opt, [&](int f, const std::atomic<bool>&) -> Expected<FrameJobResult> {
+        fx.rendered.push_back(f);
+        if (f == 2) frame2_started.set_value();
+        return deferred([&, f]() -> Expected<void> {
+            // Frame 1's write finishes only once frame 2 renders: run inline, it would time out.
+            if (f == 1) overlapped = started.wait_for(std::chrono::seconds(20)) == std::future_status::ready;
+            sidecar_before_outputs = sidecar_before_outputs || fs::exists(fx.sidecar(f));
+            return fx.write_now(f);
+        });
+    });
+    EXPECT_EQ(status, 0);
+    EXPECT_TRUE(overlapped);
+    EXPECT_FALSE(sidecar_before_outputs);  // a frame's stats come after its outputs
+    EXPECT_EQ(sum.rendered, 3);
+    for (int f : {1, 2, 3}) {
+        EXPECT_EQ(test::read_text(fx.out(f)), "frame " + std::to_string(f));
+        EXPECT_TRUE(fs::exists(fx.sidecar(f)));
+    }
+    const std::string log = fx.log.str();
+    EXPECT_LT(log.find("frame 2 start"), log.find("frame 1 end")) << log;
+    EXPECT_LT(log.find("frame 1 end"), log.find("frame 3 start")) << log;  // at most one write in flight
+}
+
+TEST(FarmBatch, WaitingForTheLastWriteCountsInThatFramesSeconds) {
+    Fixture fx("farm_batch_write_seconds", {4});
+    ASSERT_EQ(run_batch(fx.opt, [&](int f, const std::atomic<bool>&) -> Expected<FrameJobResult> {
+                  return deferred([&, f]() -> Expected<void> {
+                      std::this_thread::sleep_for(std::chrono::milliseconds(300));
+                      return fx.write_now(f);
+                  });
+              }),
+              0);
+    std::smatch m;
+    const std::string j = test::read_text(fx.sidecar(4));
+    ASSERT_TRUE(std::regex_search(j, m, std::regex("\"seconds\": ([0-9.]+)"))) << j;
+    EXPECT_GE(std::stod(m[1]), 0.29) << j;
+}
+
+TEST(FarmBatch, AFailedDeferredWriteFailsItsFrameAndStopsTheBatch) {
+    Fixture fx("farm_batch_write_fails", {1, 2, 3, 4});
+    BatchSummary sum;
+    fx.opt.summary = &sum;
+    const int status = run_batch(fx.opt, [&](int f, const std::atomic<bool>&) -> Expected<FrameJobResult> {
+        fx.rendered.push_back(f);
+        return deferred([&, f]() -> Expected<void> {
+            if (f == 2) return fail(SourceLoc{fx.out(2).string()}, "disk said no");
+            return fx.write_now(f);
+        });
+    });
+    EXPECT_EQ(status, 1);
+    EXPECT_EQ(fx.rendered, (std::vector<int>{1, 2, 3}));  // frame 3 rendered while frame 2 was written
+    EXPECT_TRUE(fs::exists(fx.out(1)));
+    EXPECT_FALSE(fs::exists(fx.out(2)));
+    EXPECT_FALSE(fs::exists(fx.out(3)));  // the batch stops at the failed frame
+    EXPECT_EQ(sum.rendered, 1);
+    EXPECT_EQ(sum.failed, 1);
+    const std::string e = fx.err.str();
+    EXPECT_NE(e.find("frame 2 FAILED: " + fx.out(2).string() + ": disk said no"), std::string::npos) << e;
+    EXPECT_NE(e.find("frame 3 not written (an earlier frame failed)"), std::string::npos) << e;
+    EXPECT_NE(test::read_text(fx.sidecar(2)).find("\"exit\": 1"), std::string::npos);
+    EXPECT_FALSE(fs::exists(fx.sidecar(3)));
+    EXPECT_NE(fx.log.str().find("1 rendered, 0 skipped, 3 not written"), std::string::npos) << fx.log.str();
+}
+
+TEST(FarmBatch, AStopFinishesTheWriteInFlight) {
+    Fixture fx("farm_batch_write_cancel", {1, 2, 3});
+    std::atomic<bool> cancel{false};
+    fx.opt.cancel = &cancel;
+    fx.opt.install_signal_handlers = false;
+    BatchSummary sum;
+    fx.opt.summary = &sum;
+    const int status = run_batch(fx.opt, [&](int f, const std::atomic<bool>&) -> Expected<FrameJobResult> {
+        fx.rendered.push_back(f);
+        if (f == 2) {
+            cancel = true;
+            return fail(SourceLoc{}, "abandoned");  // frame 2 gives up; frame 1 is still being written
+        }
+        return deferred([&, f]() -> Expected<void> {
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+            return fx.write_now(f);
+        });
+    });
+    EXPECT_EQ(status, 130);
+    EXPECT_EQ(fx.rendered, (std::vector<int>{1, 2}));
+    EXPECT_EQ(test::read_text(fx.out(1)), "frame 1");
+    EXPECT_TRUE(fs::exists(fx.sidecar(1)));
+    EXPECT_FALSE(fs::exists(fx.out(2)));
+    EXPECT_EQ(sum.rendered, 1);
 }
 
 TEST(FarmBatch, RemovesStaleTempFilesOfDeadWritersAtStart) {
