@@ -12,6 +12,7 @@ namespace {
 
 struct StatusArgs {
     std::string job, scene, frames, out;
+    std::vector<std::string> sets;
     bool no_wait = false, release_requeued = false;
     double timeout = 0.0;
 };
@@ -21,7 +22,7 @@ int run_farm_status(const StatusArgs& a) {
         std::cerr << "md3render farm-status: job id '" << a.job << "' is not a number\n";
         return kExitUsage;
     }
-    auto scene = load_farm_scene(a.scene);
+    auto scene = load_farm_scene(a.scene, a.sets);
     if (!scene) { std::cerr << "md3render farm-status: " << scene.error().str() << "\n"; return kExitUsage; }
     FrameRequest req;
     req.spec = a.frames;
@@ -47,6 +48,8 @@ void add_farm_status_command(CLI::App& root, std::vector<Command>& out) {
     app->add_option("--scene", args->scene, "The submitted scene file")->required();
     app->add_option("--frames", args->frames, "Frames the job should write (default: the scene's range)");
     app->add_option("--out", args->out, "EXR output pattern if the job used --out");
+    app->add_option("--set", args->sets, "The job's --set overrides (those that move frames or outputs matter)")
+        ->allow_extra_args(false);
     app->add_flag("--no-wait", args->no_wait, "Report the current state without waiting");
     app->add_option("--timeout", args->timeout, "Give up waiting after S seconds (exit 75)");
     app->add_flag("--release-requeued", args->release_requeued,

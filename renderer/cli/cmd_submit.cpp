@@ -23,7 +23,7 @@ struct SubmitArgs {
     int chunk = 1, max_parallel = 0, cpus_per_task = 0, spp = 0, threads = 0;
     bool dry_run = false, wait = false, release_requeued = false;
     double timeout = 0.0;
-    std::vector<std::string> render_args;
+    std::vector<std::string> render_args, sets;
 };
 
 fs::path self_exe() {
@@ -33,7 +33,7 @@ fs::path self_exe() {
 }
 
 int run_submit(const SubmitArgs& a) {
-    auto scene = load_farm_scene(a.scene);
+    auto scene = load_farm_scene(a.scene, a.sets);  // a bad override fails here, before anything is queued
     if (!scene) { std::cerr << "md3render submit: " << scene.error().str() << "\n"; return kExitUsage; }
     FrameRequest req;
     req.spec = a.frames;
@@ -61,6 +61,7 @@ int run_submit(const SubmitArgs& a) {
     if (a.spp > 0) s.extra_args.insert(s.extra_args.end(), {"--spp", std::to_string(a.spp)});
     if (!a.res.empty()) s.extra_args.insert(s.extra_args.end(), {"--res", a.res});
     if (a.threads > 0) s.extra_args.insert(s.extra_args.end(), {"--threads", std::to_string(a.threads)});
+    for (const std::string& kv : a.sets) s.extra_args.insert(s.extra_args.end(), {"--set", kv});
     s.extra_args.insert(s.extra_args.end(), a.render_args.begin(), a.render_args.end());
 
     auto text = make_sbatch_script(s);
@@ -110,6 +111,8 @@ void add_submit_command(CLI::App& root, std::vector<Command>& out) {
     slurm->add_option("--spp", args->spp, "Samples per pixel passed to render");
     slurm->add_option("--res", args->res, "Resolution WxH passed to render");
     slurm->add_option("--threads", args->threads, "Threads per task passed to render");
+    slurm->add_option("--set", args->sets, "Override a scene key in every task, as render's --set (repeatable)")
+        ->allow_extra_args(false);
     slurm->add_option("--render-arg", args->render_args, "Extra argument for `md3render render` (repeatable)")
         ->allow_extra_args(false);
     slurm->add_flag("--dry-run", args->dry_run, "Print the sbatch script, submit nothing");

@@ -16,11 +16,13 @@ namespace md3r {
 
 namespace fs = std::filesystem;
 
-Expected<FarmScene> load_farm_scene(const fs::path& scene_file) {
+Expected<FarmScene> load_farm_scene(const fs::path& scene_file, const std::vector<std::string>& overrides) {
     std::error_code ec;
     const fs::path abs = fs::absolute(scene_file, ec);
     MD3R_TRY(std::string text, read_scene_file(abs));
     MD3R_TRY(SceneDesc desc, parse_scene(text, scene_file.filename().string(), abs.parent_path()));
+    for (const std::string& o : overrides)
+        if (auto r = apply_override(desc, o); !r) return fail(r.error());
     return FarmScene{std::move(desc), abs};
 }
 

@@ -18,8 +18,10 @@ struct FarmScene {
     std::filesystem::path path;  // absolute
 };
 
-// Reads and parses a scene file (errors as "scene.toml:3:1: ...").
-Expected<FarmScene> load_farm_scene(const std::filesystem::path& scene_file);
+// Reads and parses a scene file (errors as "scene.toml:3:1: ...") and applies `--set key=value`
+// overrides as `render` does, so that frames and outputs resolve like the tasks' own.
+Expected<FarmScene> load_farm_scene(const std::filesystem::path& scene_file,
+                                    const std::vector<std::string>& overrides = {});
 
 // What the command line asked for.
 struct FrameRequest {

@@ -1,6 +1,7 @@
 // tests/unit/cli_frames_test.cpp — `render`, `submit` and `farm-status` resolve frames and outputs
 // the same way (docs/farm.md): frames outside the scene range are dropped with a note, none left is
-// a usage error; one frame may be written to a still name without a frame number.
+// a usage error; one frame may be written to a still name without a frame number; --set overrides
+// reach submit's plan and its tasks.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -51,6 +52,23 @@ TEST(CliFrames, FramesPartlyOutsideAreDroppedWithANote) {
     ASSERT_EQ(s.status, 0) << s.err;
     EXPECT_NE(s.out.find("2 frames (7-8)"), std::string::npos) << s.out;
     EXPECT_NE(s.err.find("frames 9-10 are outside the scene range 1-8 and are not submitted"), std::string::npos) << s.err;
+}
+
+TEST(CliFrames, SubmitOverridesAreCheckedAppliedAndPassedToEveryTask) {
+    // --set moves the planned frames like render's own --set, and each task's render gets it.
+    auto s = test::run_command(exe() + " submit slurm " + tiny() +
+                               " --set frames.range='\"3-6\"' --set render.spp=2 --chunk 2 --dry-run");
+    ASSERT_EQ(s.status, 0) << s.err;
+    EXPECT_NE(s.out.find("4 frames (3-6)"), std::string::npos) << s.out;
+    EXPECT_NE(s.out.find("'--set' 'frames.range=\"3-6\"' '--set' 'render.spp=2'"), std::string::npos) << s.out;
+    // A bad override fails before anything is queued, as it would in every task.
+    for (const std::string& cmd : {" submit slurm " + tiny() + " --set render.sppp=2 --dry-run",
+                                  " farm-status 1 --no-wait --scene " + tiny() + " --set render.sppp=2"}) {
+        auto r = test::run_command(exe() + cmd);
+        EXPECT_EQ(r.status, 2) << cmd << "\n" << r.err << r.out;
+        EXPECT_NE(r.err.find("render.sppp"), std::string::npos) << cmd << "\n" << r.err;
+        EXPECT_EQ(r.out.find("#SBATCH"), std::string::npos) << r.out;
+    }
 }
 
 TEST(CliFrames, OneFrameOfAMultiFrameSceneToAStillName) {
