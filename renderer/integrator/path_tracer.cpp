@@ -252,9 +252,10 @@ void record_first_hit(const TraceContext& ctx, const SurfaceHit& sh, const vec3&
 }
 
 // The next-event samples of a vertex, the one loop both estimators below share: every light (few
-// lights) or m picks (many), m samples each, except that a delta light sampled on its own is
-// sampled once (its samples would all be the same). visit(d, count) gets every valid sample, blocked
-// or not, with the number of samples its light takes (1 or m). `frame` is Frame(sh.n): with every
+// lights) with its share of the m samples each (LightSelector::samples_of), or m picks (many),
+// except that a delta light sampled on its own is sampled once (its samples would all be the same).
+// visit(d, count) gets every valid sample, blocked or not, with the number of samples its light
+// takes. `frame` is Frame(sh.n): with every
 // light sampled, a non-delta light draws its m samples in one sample_at_n call (the same samples,
 // side by side); the shadow rays and visits keep their order.
 template <class Visit>
@@ -264,6 +265,9 @@ void for_each_light_sample(const TraceContext& ctx, const LightSelector& selecto
     const LightList& lights = ctx.scene->lights;
     const int n = nee_count(selector, lights);
     const bool batched = selector.sample_all() && !delta_only;
+    int mk[LightSelector::kSampleAllMax];  // samples of light k (sample_all), else m picks
+    for (int k = 0; k < n && selector.sample_all(); ++k)
+        mk[k] = lights[k]->delta() ? 1 : selector.samples_of(k, m, sh.p, sh.n);
     // Storage for the batched samples, left uninitialised (sample_at_n assigns every one it is given).
     union Batch {
         Batch() {}
@@ -273,16 +277,16 @@ void for_each_light_sample(const TraceContext& ctx, const LightSelector& selecto
         for (int k = 0; k < n; ++k) {
             if (lights[k]->delta()) continue;
             vec2 u[kMaxLightSamples];
-            rng.uniform2_split_all(dim_light(depth, k), static_cast<uint32_t>(m), u);
-            lights[k]->sample_at_n(sh.p, frame, u, m, pre.s[k]);
+            rng.uniform2_split_all(dim_light(depth, k), static_cast<uint32_t>(mk[k]), u);
+            lights[k]->sample_at_n(sh.p, frame, u, mk[k], pre.s[k]);
         }
     for (int j = 0; j < m; ++j)
         for (int k = 0; k < n; ++k) {
-            const bool once = selector.sample_all() && lights[k]->delta();
-            if (j > 0 && once) continue;
-            const LightSample* given = batched && !once ? &pre.s[k][j] : nullptr;
-            const DirectSample d = sample_direct(ctx, selector, sh, depth, k, j, m, rng, time, rays, delta_only, given);
-            if (d.valid) visit(d, once ? 1 : m);
+            const int count = selector.sample_all() ? mk[k] : m;
+            if (j >= count) continue;
+            const LightSample* given = batched && !lights[k]->delta() ? &pre.s[k][j] : nullptr;
+            const DirectSample d = sample_direct(ctx, selector, sh, depth, k, j, count, rng, time, rays, delta_only, given);
+            if (d.valid) visit(d, count);
         }
 }
 
@@ -377,9 +381,11 @@ vec3 reached_light_weight(const TraceContext& ctx, const LightSelector& selector
         case Sampling::Light: w = 0.0f; break;
         case Sampling::Mis:
         default:
-            w = power_heuristic(st.prev_pdf, static_cast<float>(light_samples_at(ctx, depth - 1)) *
-                                                 selector.probability(light_index, st.prev_p, st.prev_n) *
-                                                 light.pdf_at(st.prev_p, st.prev_n, dir));
+            w = power_heuristic(st.prev_pdf,
+                                static_cast<float>(selector.samples_of(light_index, light_samples_at(ctx, depth - 1),
+                                                                       st.prev_p, st.prev_n)) *
+                                    selector.probability(light_index, st.prev_p, st.prev_n) *
+                                    light.pdf_at(st.prev_p, st.prev_n, dir));
     }
     const LightVisibility& v = light.visibility;
     if (v.diffuse && v.specular) return vec3(w);

@@ -28,6 +28,14 @@ float LightSelector::probability(int i, const vec3& p, const vec3& n) const {
     return kUniformShare * uniform + (1.0f - kUniformShare) * importance(i, p, n) / total;
 }
 
+int LightSelector::samples_of(int i, int budget, const vec3& p, const vec3& n) const {
+    if (budget <= 1 || lights_->size() <= 1 || !sample_all()) return std::max(budget, 1);
+    const float total = total_importance(p, n);
+    if (!(total > 0.0f)) return budget;
+    const float share = importance(i, p, n) / total;
+    return std::clamp(static_cast<int>(std::lround(static_cast<float>(budget) * share)), 1, budget);
+}
+
 int LightSelector::pick(float u, const vec3& p, const vec3& n, float& prob) const {
     const int count = static_cast<int>(lights_->size());
     prob = 0.0f;

@@ -53,6 +53,10 @@ struct GroupScene {
         s.spp = 8;
         s.seed = 11;
         s.max_depth = 4;
+        // One sample per light: each light's sampling is then independent of the other lights'
+        // power, so a group equals the render with only its lights on exactly (with more, the first
+        // hit shares them by importance, LightSelector::samples_of: equal in expectation only).
+        s.light_samples = 1;
         return ts.render(s);
     }
 };

@@ -185,4 +185,44 @@ TEST(Mis, MoreLightSamplesAtTheFirstHitKeepTheMeanAndCutTheNoise) {
     EXPECT_LT(sd4, 0.75 * sd1) << "mean pixel sd: 1 sample " << sd1 / 256 << ", 4 samples " << sd4 / 256;
 }
 
+// With two lights the first hit shares its light_samples by importance (LightSelector::samples_of:
+// here 1 to a large dim sphere, 3 to a small bright one), and a BSDF sample reaching a light must
+// weigh itself against that light's own count (the large sphere is hit often). The image mean must
+// equal the one-sample render's: over the pixels' differences of 16-render means, |mean| < 5 stderr
+// (weighing the large light's BSDF hits against 4 samples instead of its 1 fails this by 26 stderr, a
+// 1 % bias).
+TEST(Mis, SharedLightSamplesOfTwoLightsKeepTheMean) {
+    TestScene ts;
+    ts.add(make_ground(0.0f, 50.0f), lambert(vec3(0.5f)));
+    ASSERT_TRUE(ts.commit());
+    auto large = std::make_shared<SphereLight>(vec3(0.0f, 2.0f, 0.0f), 1.2f, vec3(1.0f));
+    auto small = std::make_shared<SphereLight>(vec3(1.0f, 0.6f, 0.0f), 0.1f, vec3(200.0f));
+    large->visibility.camera = small->visibility.camera = false;  // the ground's light only
+    ts.scene.lights = {large, small};
+    look(ts.scene.camera, vec3(0.3f, 3.5f, 0.0f), vec3(0.3f, 0.0f, 0.0f), vec3(0, 0, -1), 30.0f);
+    constexpr int kRuns = 16, kPixels = 256;
+    auto pixel_means = [&](int light_samples) {
+        std::vector<double> mean(kPixels, 0.0);
+        for (int k = 0; k < kRuns; ++k) {
+            RenderSettings s = box_settings(16, 16, 16);
+            s.max_depth = 1;
+            s.light_samples = light_samples;
+            s.seed = 3000 + k + 100 * light_samples;
+            const auto r = channel(ts.render(s), "R");
+            for (int i = 0; i < kPixels; ++i) mean[i] += r[i] / kRuns;
+        }
+        return mean;
+    };
+    const auto one = pixel_means(1), four = pixel_means(4);
+    double sum = 0.0, sum2 = 0.0, level = 0.0;
+    for (int i = 0; i < kPixels; ++i) {
+        const double d = one[i] - four[i];
+        sum += d, sum2 += d * d, level += one[i];
+    }
+    const double mean = sum / kPixels, sd = std::sqrt(std::max(0.0, sum2 / kPixels - mean * mean));
+    const double stderr_mean = sd / std::sqrt(double(kPixels));
+    EXPECT_LT(std::fabs(mean), 5.0 * stderr_mean) << "mean difference " << mean << " of a level " << level / kPixels;
+    EXPECT_LT(stderr_mean, 0.001 * level / kPixels);  // it resolves a 0.5 % bias
+}
+
 }  // namespace md3r::test

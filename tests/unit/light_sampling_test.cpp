@@ -10,6 +10,7 @@
 #include "renderer/light/area_lights.h"
 #include "renderer/light/distribution.h"
 #include "renderer/light/environment.h"
+#include "renderer/light/light_selection.h"
 #include "renderer/light/sun.h"
 
 namespace md3r {
@@ -184,6 +185,34 @@ TEST(LightSampling, BatchedSamplesAreBitForBitTheSingleOnes) {
                 }
             }
     }
+}
+
+}  // namespace md3r
+
+namespace md3r {
+
+// The first hit's samples per light when every light is sampled: a lone light takes the whole
+// budget; several share it by importance, rounded, at least 1 each, none above the budget.
+TEST(LightSelection, FirstHitSamplesFollowTheLightsShares) {
+    const vec3 p(0.0f), n(0.0f, 1.0f, 0.0f);
+    LightList lone = {std::make_shared<ConstantEnvironment>(vec3(1.0f))};
+    EXPECT_EQ(LightSelector(lone).samples_of(0, 4, p, n), 4);
+    // A sky of irradiance pi and a sun of irradiance 3 pi straight above: shares 1/4 and 3/4.
+    LightList two = {std::make_shared<ConstantEnvironment>(vec3(1.0f)),
+                     std::make_shared<SunLight>(n, 0.53f, vec3(3.0f * kPi))};
+    const LightSelector sel(two);
+    EXPECT_EQ(sel.samples_of(0, 4, p, n), 1);
+    EXPECT_EQ(sel.samples_of(1, 4, p, n), 3);
+    EXPECT_EQ(sel.samples_of(0, 8, p, n), 2);
+    EXPECT_EQ(sel.samples_of(1, 8, p, n), 6);
+    EXPECT_EQ(sel.samples_of(0, 1, p, n), 1);
+    // Facing away from the sun, the sky takes (almost) all; the sun keeps its one sample.
+    EXPECT_EQ(sel.samples_of(0, 4, p, -n), 4);
+    EXPECT_EQ(sel.samples_of(1, 4, p, -n), 1);
+    // Uniform selection has no importances: every light takes the budget.
+    const LightSelector uniform(two, LightSelection::Uniform);
+    EXPECT_EQ(uniform.samples_of(0, 4, p, n), 4);
+    EXPECT_EQ(uniform.samples_of(1, 4, p, n), 4);
 }
 
 }  // namespace md3r
