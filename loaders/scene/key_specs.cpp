@@ -17,7 +17,7 @@ void add_render_keys(std::vector<KeySpec>& v) {
         {"render.resolution", "[int, int]", "[960, 540]", "image width and height in pixels (1..16384 each)"},
         {"render.spp", "int", "64", "samples per pixel (1..1048576)"},
         {"render.max_depth", "int", "8", "maximum path length in bounces (1..1024)"},
-        {"render.light_samples", "int", "4", "shadow-ray samples at the first surface a camera ray hits (1..8): all to a lone light, shared among several by importance (at least 1 each)"},
+        {"render.light_samples", "int", "4", "shadow-ray samples at the first surface a camera ray hits (1..8): all to a lone light, shared among several by importance and size (at least 1 each, docs/sampling.md)"},
         {"render.seed", "int", "0", "random seed (>= 0); the same seed gives the same image"},
         {"render.threads", "int", "0", "worker threads, 0 = all hardware threads (0..1024)"},
         {"render.filter", "string", "\"gaussian\"", "pixel filter: box, gaussian, blackman-harris"},

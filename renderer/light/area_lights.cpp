@@ -118,6 +118,23 @@ float SphereLight::importance(const vec3& p, const vec3& n) const {
     return kPi * luminance(L_) * sin_a * sin_a * std::clamp(glm::dot(n, d) / dist + sin_a, 0.0f, 1.0f);
 }
 
+// The cone the sphere subtends: 1 - cos(alpha); all of it from inside.
+float SphereLight::hemisphere_share(const vec3& p) const {
+    const vec3 d = c_ - p;
+    const float dist2 = glm::dot(d, d);
+    if (dist2 <= r_ * r_) return 1.0f;
+    return 1.0f - std::sqrt(std::max(0.0f, 1.0f - r_ * r_ / dist2));
+}
+
+// A cos_light / d^2 from the centre over 2 pi (d^2 at least the area), at most 1; 0 behind it.
+float QuadLight::hemisphere_share(const vec3& p) const {
+    if (glm::dot(p - o_, n_) <= 0.0f || !(area_ > 0.0f)) return 0.0f;
+    const vec3 d = o_ + 0.5f * (e1_ + e2_) - p;
+    const float dist2 = std::max(glm::dot(d, d), 1e-12f);
+    const float cos_light = std::fabs(glm::dot(n_, d)) / std::sqrt(dist2);
+    return std::min(1.0f, area_ * cos_light / (2.0f * kPi * std::max(dist2, area_)));
+}
+
 // L A cos_light / d^2 from the centre (d^2 at least the area, as for a point near the quad), times
 // the receiver's cosine; both cosines widened by the quad's angular size. 0 behind its plane.
 float QuadLight::importance(const vec3& p, const vec3& n) const {

@@ -21,6 +21,7 @@ public:
     bool intersect(const Ray& ray, float& t) const override;
     bool infinite() const override { return false; }
     float importance(const vec3& p, const vec3& n) const override;
+    float hemisphere_share(const vec3& p) const override;
 
 private:
     vec3 c_;
@@ -37,6 +38,7 @@ public:
     bool intersect(const Ray& ray, float& t) const override;
     bool infinite() const override { return false; }
     float importance(const vec3& p, const vec3& n) const override;
+    float hemisphere_share(const vec3& p) const override;
 
 private:
     vec3 o_, e1_, e2_, n_;

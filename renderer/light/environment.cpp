@@ -33,6 +33,7 @@ float ConstantEnvironment::pdf_at(const vec3&, const vec3& n, const vec3& wi) co
 }
 vec3 ConstantEnvironment::radiance(const vec3&) const { return radiance_; }
 float ConstantEnvironment::importance(const vec3&, const vec3&) const { return kPi * luminance(radiance_); }
+float ConstantEnvironment::hemisphere_share(const vec3&) const { return 1.0f; }
 
 EnvironmentMap::EnvironmentMap(const ImageRGBA& image, float rotation_deg, float intensity)
     : intensity_(intensity) {
@@ -116,5 +117,6 @@ vec3 EnvironmentMap::radiance(const vec3& dir) const { return texel(dir_to_uv(di
 
 // A surface under a uniform sky of radiance L receives pi L.
 float EnvironmentMap::importance(const vec3&, const vec3&) const { return kPi * mean_luminance_; }
+float EnvironmentMap::hemisphere_share(const vec3&) const { return 1.0f; }
 
 }  // namespace md3r

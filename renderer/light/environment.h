@@ -28,6 +28,7 @@ public:
     vec3 radiance(const vec3& dir) const override;
     bool infinite() const override { return true; }
     float importance(const vec3& p, const vec3& n) const override;
+    float hemisphere_share(const vec3& p) const override;
 
 private:
     vec3 radiance_;
@@ -42,6 +43,7 @@ public:
     vec3 radiance(const vec3& dir) const override;
     bool infinite() const override { return true; }
     float importance(const vec3& p, const vec3& n) const override;
+    float hemisphere_share(const vec3& p) const override;
 
     // Direction ↔ lat-long coordinates in [0,1)^2 (world space, rotation applied).
     vec2 dir_to_uv(const vec3& dir) const;

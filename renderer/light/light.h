@@ -66,6 +66,10 @@ public:
     // ignored. It only guides which light next-event estimation picks among many
     // (light_selection.h), so it may be rough, but 0 only where the light cannot reach (p, n).
     virtual float importance(const vec3& p, const vec3& n) const = 0;
+    // The part of the hemisphere above p that the light covers (its solid angle / 2 pi, at most 1):
+    // what several samples of it average over. An environment covers all of it, a sun or a small
+    // distant lamp almost none (one shadow ray already tells whether it is blocked).
+    virtual float hemisphere_share(const vec3& p) const = 0;
 };
 
 using LightList = std::vector<std::shared_ptr<const Light>>;

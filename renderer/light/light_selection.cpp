@@ -32,7 +32,7 @@ int LightSelector::samples_of(int i, int budget, const vec3& p, const vec3& n) c
     if (budget <= 1 || lights_->size() <= 1 || !sample_all()) return std::max(budget, 1);
     const float total = total_importance(p, n);
     if (!(total > 0.0f)) return budget;
-    const float share = importance(i, p, n) / total;
+    const float share = importance(i, p, n) / total * (*lights_)[static_cast<size_t>(i)]->hemisphere_share(p);
     return std::clamp(static_cast<int>(std::lround(static_cast<float>(budget) * share)), 1, budget);
 }
 

@@ -30,10 +30,11 @@ public:
     // Probability that pick() at (p, n) chooses light i (1 when every light is sampled).
     float probability(int i, const vec3& p, const vec3& n) const;
     // When every light is sampled, light i's part of a vertex's `budget` samples per light: the
-    // budget times its share of the lights' importance at (p, n), rounded, at least 1 and at most
-    // the budget. A lone light takes the whole budget, as does every light where none has an
-    // importance (or with uniform selection). Deterministic in (p, n), so the BSDF sample's MIS
-    // weight at the next vertex finds the same count.
+    // budget times its share of the lights' importance at (p, n) times the share of the hemisphere
+    // it covers (Light::hemisphere_share: several samples only pay where they average a visibility
+    // over a wide light), rounded, at least 1 and at most the budget. A lone light takes the whole
+    // budget, as does every light where none has an importance (or with uniform selection).
+    // Deterministic in (p, n), so the BSDF sample's MIS weight at the next vertex finds the same count.
     int samples_of(int i, int budget, const vec3& p, const vec3& n) const;
 
 private:

@@ -19,6 +19,7 @@ public:
     bool infinite() const override { return true; }
     bool delta() const override { return cos_max_ >= 1.0f; }
     float importance(const vec3& p, const vec3& n) const override;
+    float hemisphere_share(const vec3&) const override { return one_minus_cos_; }  // 2 pi (1 - cos a) / 2 pi
 
 private:
     vec3 dir_;

@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include "renderer/light/area_lights.h"
+#include "renderer/light/environment.h"
+#include "renderer/light/light_selection.h"
 #include "renderer/light/sun.h"
 #include "tests/render/render_test_scene.h"
 
@@ -185,20 +187,21 @@ TEST(Mis, MoreLightSamplesAtTheFirstHitKeepTheMeanAndCutTheNoise) {
     EXPECT_LT(sd4, 0.75 * sd1) << "mean pixel sd: 1 sample " << sd1 / 256 << ", 4 samples " << sd4 / 256;
 }
 
-// With two lights the first hit shares its light_samples by importance (LightSelector::samples_of:
-// here 1 to a large dim sphere, 3 to a small bright one), and a BSDF sample reaching a light must
-// weigh itself against that light's own count (the large sphere is hit often). The image mean must
-// equal the one-sample render's: over the pixels' differences of 16-render means, |mean| < 5 stderr
-// (weighing the large light's BSDF hits against 4 samples instead of its 1 fails this by 26 stderr, a
-// 1 % bias).
+// With two lights the first hit shares its light_samples (LightSelector::samples_of: here 3 to a
+// bright sky, 1 to a large dim sphere), and a BSDF sample reaching a light must weigh itself against
+// that light's own count (both are hit often). The image mean must equal the one-sample render's:
+// over the pixels' differences of 16-render means, |mean| < 5 stderr (weighing the BSDF hits against
+// 4 samples instead of the lights' own counts fails this: a 5 % bias).
 TEST(Mis, SharedLightSamplesOfTwoLightsKeepTheMean) {
     TestScene ts;
     ts.add(make_ground(0.0f, 50.0f), lambert(vec3(0.5f)));
     ASSERT_TRUE(ts.commit());
+    auto sky = std::make_shared<ConstantEnvironment>(vec3(1.0f));
     auto large = std::make_shared<SphereLight>(vec3(0.0f, 2.0f, 0.0f), 1.2f, vec3(1.0f));
-    auto small = std::make_shared<SphereLight>(vec3(1.0f, 0.6f, 0.0f), 0.1f, vec3(200.0f));
-    large->visibility.camera = small->visibility.camera = false;  // the ground's light only
-    ts.scene.lights = {large, small};
+    sky->visibility.camera = large->visibility.camera = false;  // the ground's light only
+    ts.scene.lights = {sky, large};
+    ASSERT_EQ(LightSelector(ts.scene.lights).samples_of(0, 4, vec3(0.0f), vec3(0, 1, 0)), 3);
+    ASSERT_EQ(LightSelector(ts.scene.lights).samples_of(1, 4, vec3(0.0f), vec3(0, 1, 0)), 1);
     look(ts.scene.camera, vec3(0.3f, 3.5f, 0.0f), vec3(0.3f, 0.0f, 0.0f), vec3(0, 0, -1), 30.0f);
     constexpr int kRuns = 16, kPixels = 256;
     auto pixel_means = [&](int light_samples) {

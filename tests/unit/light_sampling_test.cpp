@@ -192,27 +192,32 @@ TEST(LightSampling, BatchedSamplesAreBitForBitTheSingleOnes) {
 namespace md3r {
 
 // The first hit's samples per light when every light is sampled: a lone light takes the whole
-// budget; several share it by importance, rounded, at least 1 each, none above the budget.
+// budget; several share it by importance times the part of the hemisphere they cover, rounded, at
+// least 1 each, none above the budget.
 TEST(LightSelection, FirstHitSamplesFollowTheLightsShares) {
     const vec3 p(0.0f), n(0.0f, 1.0f, 0.0f);
-    LightList lone = {std::make_shared<ConstantEnvironment>(vec3(1.0f))};
+    LightList lone = {std::make_shared<SunLight>(n, 0.53f, vec3(1.0f))};
     EXPECT_EQ(LightSelector(lone).samples_of(0, 4, p, n), 4);
-    // A sky of irradiance pi and a sun of irradiance 3 pi straight above: shares 1/4 and 3/4.
-    LightList two = {std::make_shared<ConstantEnvironment>(vec3(1.0f)),
-                     std::make_shared<SunLight>(n, 0.53f, vec3(3.0f * kPi))};
+    // A sky of irradiance 3 pi and a sun of irradiance pi straight above: importance shares 3/4 and
+    // 1/4; the sky covers the hemisphere, the sun's disk almost nothing.
+    LightList two = {std::make_shared<ConstantEnvironment>(vec3(3.0f)), std::make_shared<SunLight>(n, 0.53f, vec3(kPi))};
+    EXPECT_EQ(two[0]->hemisphere_share(p), 1.0f);
+    EXPECT_LT(two[1]->hemisphere_share(p), 1e-4f);
     const LightSelector sel(two);
-    EXPECT_EQ(sel.samples_of(0, 4, p, n), 1);
-    EXPECT_EQ(sel.samples_of(1, 4, p, n), 3);
-    EXPECT_EQ(sel.samples_of(0, 8, p, n), 2);
-    EXPECT_EQ(sel.samples_of(1, 8, p, n), 6);
+    EXPECT_EQ(sel.samples_of(0, 4, p, n), 3);
+    EXPECT_EQ(sel.samples_of(1, 4, p, n), 1);
+    EXPECT_EQ(sel.samples_of(0, 8, p, n), 6);
+    EXPECT_EQ(sel.samples_of(1, 8, p, n), 1);
     EXPECT_EQ(sel.samples_of(0, 1, p, n), 1);
-    // Facing away from the sun, the sky takes (almost) all; the sun keeps its one sample.
+    // Facing away from the sun, the sky's share is all.
     EXPECT_EQ(sel.samples_of(0, 4, p, -n), 4);
     EXPECT_EQ(sel.samples_of(1, 4, p, -n), 1);
     // Uniform selection has no importances: every light takes the budget.
     const LightSelector uniform(two, LightSelection::Uniform);
     EXPECT_EQ(uniform.samples_of(0, 4, p, n), 4);
     EXPECT_EQ(uniform.samples_of(1, 4, p, n), 4);
+    // A sphere of radius 1.2 at distance 2 covers 1 - cos(asin 0.6) = 0.2 of the hemisphere.
+    EXPECT_NEAR(SphereLight(vec3(0, 2, 0), 1.2f, vec3(1.0f)).hemisphere_share(p), 0.2f, 1e-6f);
 }
 
 }  // namespace md3r
