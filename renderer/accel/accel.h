@@ -50,10 +50,6 @@ public:
     virtual bool intersect(const Ray& ray, Hit& hit) const = 0;
     // Any hit in (ray.tmin, ray.tmax).
     virtual bool occluded(const Ray& ray) const = 0;
-    // occluded() of each of n rays (blocked[i] is exactly occluded(rays[i])), traced as packets of
-    // kOccludedPacket rays: the shadow rays of one shading point share the traversal's overhead.
-    static constexpr int kOccludedPacket = 4;
-    virtual void occluded_n(const Ray* rays, int n, bool* blocked) const = 0;
 
     virtual const TriangleMesh& mesh(uint32_t id) const = 0;
     virtual AccelStats stats() const = 0;

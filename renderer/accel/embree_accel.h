@@ -35,7 +35,6 @@ public:
     Expected<void> commit_frame() override;
     bool intersect(const Ray& ray, Hit& hit) const override;
     bool occluded(const Ray& ray) const override;
-    void occluded_n(const Ray* rays, int n, bool* blocked) const override;
     const TriangleMesh& mesh(uint32_t id) const override { return *meshes_[id]; }
     AccelStats stats() const override { return stats_; }
     BvhPolicy policy() const override { return policy_; }
@@ -55,8 +54,6 @@ private:
     RTCGeometry make_geometry(const TriangleMesh& mesh, Geom& rec);
     void apply_settings(BvhPolicy eff);
     bool fill_hit(const RTCRayHit& rh, Hit& hit) const;
-    // One rtcOccluded4 packet of n <= 4 rays (embree_query.cpp).
-    void occluded_packet(const Ray* rays, int n, bool* blocked) const;
 
     BvhPolicy policy_;
     EmbreeDevice device_;

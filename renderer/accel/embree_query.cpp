@@ -1,12 +1,9 @@
-// renderer/accel/embree_query.cpp — closest-hit and any-hit queries (rtcIntersect1 / rtcOccluded1,
-// rtcOccluded4 for batches), each handed to the ray recorder when MD3R_RECORD_RAYS is set
-// (ray_recorder.h).
+// renderer/accel/embree_query.cpp — closest-hit and any-hit queries (rtcIntersect1 / rtcOccluded1),
+// each handed to the ray recorder when MD3R_RECORD_RAYS is set (ray_recorder.h).
 #include "renderer/accel/embree_accel.h"
 
-#include <algorithm>
 #include <cassert>
 #include <cmath>
-#include <limits>
 
 namespace md3r {
 
@@ -88,49 +85,6 @@ bool EmbreeAccel::occluded(const Ray& ray) const {
     const bool blocked = r.tfar == -std::numeric_limits<float>::infinity();
     if (recorder_) [[unlikely]] recorder_->ray(recorder_id_, r, ray.tmax, blocked ? kRecOccludedBlocked : kRecOccludedClear);
     return blocked;
-}
-
-void EmbreeAccel::occluded_n(const Ray* rays, int n, bool* blocked) const {
-    for (int i = 0; i < n; i += kOccludedPacket) {
-        const int c = std::min(kOccludedPacket, n - i);
-        if (c == 1) {
-            blocked[i] = occluded(rays[i]);
-        } else {
-            occluded_packet(rays + i, c, blocked + i);
-        }
-    }
-}
-
-// Lanes that cannot hit anything (to_rtc false) stay invalid and clear, unrecorded, as in occluded().
-// The filters see the packet's valid lanes (ray_filter.cpp handles any N), so every lane gets the
-// boolean its single-ray query would.
-void EmbreeAccel::occluded_packet(const Ray* rays, int n, bool* blocked) const {
-    static_assert(kOccludedPacket == 4, "occluded_packet traces RTCRay4 packets");
-    alignas(16) int valid[4] = {0, 0, 0, 0};
-    RTCRay4 p{};
-    for (int i = 0; i < n; ++i) {
-        blocked[i] = false;
-        RTCRay r;
-        if (!committed_ || !to_rtc(rays[i], r)) continue;
-        valid[i] = -1;
-        p.org_x[i] = r.org_x; p.org_y[i] = r.org_y; p.org_z[i] = r.org_z;
-        p.dir_x[i] = r.dir_x; p.dir_y[i] = r.dir_y; p.dir_z[i] = r.dir_z;
-        p.tnear[i] = r.tnear; p.tfar[i] = r.tfar; p.time[i] = r.time;
-        p.mask[i] = r.mask; p.id[i] = r.id; p.flags[i] = r.flags;
-    }
-    if (!(valid[0] | valid[1] | valid[2] | valid[3])) return;
-    RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
-    rtcOccluded4(valid, top_, &ctx, &p);
-    for (int i = 0; i < n; ++i) {
-        if (!valid[i]) continue;
-        blocked[i] = p.tfar[i] == -std::numeric_limits<float>::infinity();
-        if (recorder_) [[unlikely]] {
-            RTCRay r{p.org_x[i], p.org_y[i], p.org_z[i], p.tnear[i], p.dir_x[i], p.dir_y[i], p.dir_z[i],
-                     p.time[i], p.tfar[i], p.mask[i], p.id[i], p.flags[i]};
-            recorder_->ray(recorder_id_, r, rays[i].tmax, blocked[i] ? kRecOccludedBlocked : kRecOccludedClear);
-        }
-    }
 }
 
 }  // namespace md3r

@@ -127,9 +127,6 @@ SurfaceResult find_surface(const TraceContext& ctx, Ray ray, int depth, const Pa
     return r;
 }
 
-// A shadow ray towards a sample at distance `dist` (inf: an infinite light) stops just short of it.
-float shadow_tmax(float dist) { return std::isfinite(dist) ? dist * (1.0f - 1e-4f) : kInf; }
-
 // Fraction of light arriving from `dir` over distance `dist` (0 blocked .. 1 free). Surfaces obey
 // the accel's visibility filters (as for camera and BSDF rays); Translucent surfaces attenuate by
 // 1 - alpha. Lights are not occluders: they emit, they do not cast shadows (as in Cycles).
@@ -139,7 +136,7 @@ float transmittance(const TraceContext& ctx, const vec3& origin, const vec3& dir
     ray.origin = origin;
     ray.dir = dir;
     ray.tmin = 0.0f;
-    ray.tmax = shadow_tmax(dist);
+    ray.tmax = std::isfinite(dist) ? dist * (1.0f - 1e-4f) : kInf;
     ray.time = time;
     const Accel& accel = *ctx.scene->accel;
     if (ctx.all_opaque) {
@@ -178,15 +175,12 @@ struct DirectSample {
     float T = 0.0f;
 };
 
-// True if a light sample can light the point: a positive pdf, above the geometric surface.
-bool sample_reaches(const LightSample& ls, const vec3& ng) { return ls.pdf > 0.0f && !(glm::dot(ls.wi, ng) <= 0.0f); }
-
 // Light sample j of the m taken for light k (or of the m picks) at the vertex: split samples of
 // the vertex's light dimensions, so the pixel's light samples stratify together. `pre`: light k's
 // sample j already drawn (for_each_light_sample batches a light's samples), else null.
 DirectSample sample_direct(const TraceContext& ctx, const LightSelector& selector, const SurfaceHit& sh, int depth,
                            int k, int j, int m, const PathSampler& rng, float time, uint64_t& rays,
-                           bool delta_only = false, const LightSample* pre = nullptr, const float* pre_T = nullptr) {
+                           bool delta_only = false, const LightSample* pre = nullptr) {
     DirectSample d;
     const LightList& lights = ctx.scene->lights;
     const uint32_t db = dim_base(depth), ju = static_cast<uint32_t>(j), mu = static_cast<uint32_t>(m);
@@ -201,12 +195,10 @@ DirectSample sample_direct(const TraceContext& ctx, const LightSelector& selecto
         const uint32_t dl = selector.sample_all() ? dim_light(depth, k) : db + 2;
         d.ls = d.light->sample_at(sh.p, sh.n, rng.uniform2_split(dl, ju, mu));
     }
-    if (!sample_reaches(d.ls, sh.ng)) return d;
+    if (!(d.ls.pdf > 0.0f) || glm::dot(d.ls.wi, sh.ng) <= 0.0f) return d;
     // A light with visibility.shadow off shines through everything: no shadow ray.
-    if (!d.light->visibility.shadow)
-        d.T = 1.0f;
-    else
-        d.T = pre_T ? *pre_T : transmittance(ctx, offset_ray_origin(sh.p, sh.ng), d.ls.wi, d.ls.dist, time, rays);
+    d.T = d.light->visibility.shadow ? transmittance(ctx, offset_ray_origin(sh.p, sh.ng), d.ls.wi, d.ls.dist, time, rays)
+                                     : 1.0f;
     d.valid = true;
     return d;
 }
@@ -214,42 +206,6 @@ DirectSample sample_direct(const TraceContext& ctx, const LightSelector& selecto
 int nee_count(const LightSelector& selector, const LightList& lights) {
     return lights.empty() ? 0 : (selector.sample_all() ? static_cast<int>(lights.size()) : 1);
 }
-
-// The transmittance (0 or 1: opaque scene) of every shadow-casting batched light sample of a vertex,
-// traced in one Accel::occluded_n call (packets; the same booleans as one occluded() each), in the
-// order sample_direct would trace them one by one (j, then k). Entries of samples that need no ray
-// are left unset: sample_direct reads only those it would have traced.
-struct Transmittances {
-    float t[LightSelector::kSampleAllMax][kMaxLightSamples];
-    Transmittances() {}  // left uninitialised (see above)
-
-    void trace(const TraceContext& ctx, const SurfaceHit& sh, const LightSample (*ls)[kMaxLightSamples], int n, int m,
-               float time, uint64_t& rays) {
-        constexpr int kMax = LightSelector::kSampleAllMax * kMaxLightSamples;
-        union Rays {  // uninitialised: a Ray's initialisers would cost a kilobyte of stores per vertex
-            Rays() {}
-            Ray r[kMax];
-        } batch;
-        float* at[kMax];
-        bool blocked[kMax];
-        const vec3 origin = offset_ray_origin(sh.p, sh.ng);
-        int c = 0;
-        for (int j = 0; j < m; ++j)
-            for (int k = 0; k < n; ++k) {
-                if (!ctx.scene->lights[k]->visibility.shadow || !sample_reaches(ls[k][j], sh.ng)) continue;
-                Ray& r = batch.r[c];  // field by field: no Ray temporary to copy
-                r.origin = origin;
-                r.dir = ls[k][j].wi;
-                r.tmin = 0.0f;
-                r.tmax = shadow_tmax(ls[k][j].dist);
-                r.time = time;
-                at[c++] = &t[k][j];
-            }
-        ctx.scene->accel->occluded_n(batch.r, c, blocked);
-        rays += static_cast<uint64_t>(c);
-        for (int i = 0; i < c; ++i) *at[i] = blocked[i] ? 0.0f : 1.0f;
-    }
-};
 
 // Film motion of the first hit's surface point, pixels with +y up (docs/aovs.md). With the camera's
 // neighbour poses (the per-frame step sets them): the displacement from where the point is seen at
@@ -318,27 +274,19 @@ void for_each_light_sample(const TraceContext& ctx, const LightSelector& selecto
         Batch() {}
         LightSample s[LightSelector::kSampleAllMax][kMaxLightSamples];
     } pre;
-    bool any_delta = false;
     if (batched)
         for (int k = 0; k < n; ++k) {
-            any_delta = any_delta || lights[k]->delta();
             if (lights[k]->delta()) continue;
             vec2 u[kMaxLightSamples];
             rng.uniform2_split_all(dim_light(depth, k), static_cast<uint32_t>(m), u);
             lights[k]->sample_at_n(sh.p, frame, u, m, pre.s[k]);
         }
-    // Opaque scene, several batched samples, no delta light among them (so the rays keep the order
-    // they would have one by one): their shadow rays go to the accel as one batch up front.
-    Transmittances T;
-    const bool pre_traced = batched && m > 1 && !any_delta && ctx.all_opaque;
-    if (pre_traced) T.trace(ctx, sh, pre.s, n, m, time, rays);
     for (int j = 0; j < m; ++j)
         for (int k = 0; k < n; ++k) {
             const bool once = selector.sample_all() && lights[k]->delta();
             if (j > 0 && once) continue;
             const LightSample* given = batched && !once ? &pre.s[k][j] : nullptr;
-            const DirectSample d = sample_direct(ctx, selector, sh, depth, k, j, m, rng, time, rays, delta_only, given,
-                                                 pre_traced ? &T.t[k][j] : nullptr);
+            const DirectSample d = sample_direct(ctx, selector, sh, depth, k, j, m, rng, time, rays, delta_only, given);
             if (d.valid) visit(d, once ? 1 : m);
         }
 }
