@@ -66,14 +66,9 @@ struct PathState {
     }
 };
 
-// sh is set together with found = true and only read then, so it is left uninitialised: zeroing
-// the record at every path vertex (a `rep stos` of 160 bytes) was ~1 % of a bench-still frame.
 struct SurfaceResult {
-    SurfaceResult() {}
     bool found = false;
-    union {
-        SurfaceHit sh;
-    };
+    SurfaceHit sh;
     const Material* mat = nullptr;
     vec4 base{1.0f};
     vec3 additive{0.0f};  // emission of additive surfaces passed on the way
