@@ -65,15 +65,13 @@ void PathSampler::uniform2_split_all(uint32_t dim, uint32_t m, vec2* out) const 
         const __m128i j = _mm_setr_epi32(static_cast<int>(j0), static_cast<int>(j0 + 1), static_cast<int>(j0 + 2),
                                          static_cast<int>(j0 + 3));
         const __m128i i = reverse_bits4(lower_bits_permutation4(_mm_or_si128(high, reverse_bits4(j)), ps));
-        alignas(16) uint32_t iv[4];
+        alignas(16) uint32_t iv[4], s1[4];
         _mm_store_si128(reinterpret_cast<__m128i*>(iv), i);
-        // Assembled in a register, not stored and reloaded: a 16-byte load of four scalar stores
-        // cannot be forwarded from the store buffer and stalls.
-        const __m128i s1 = _mm_setr_epi32(static_cast<int>(sobol1_reversed(iv[0])), static_cast<int>(sobol1_reversed(iv[1])),
-                                          static_cast<int>(sobol1_reversed(iv[2])), static_cast<int>(sobol1_reversed(iv[3])));
+        for (int l = 0; l < 4; ++l) s1[l] = sobol1_reversed(iv[l]);
         alignas(16) float x[4], y[4];
         _mm_store_ps(x, to_unit4(reverse_bits4(lower_bits_permutation4(i, c0))));
-        _mm_store_ps(y, to_unit4(reverse_bits4(lower_bits_permutation4(s1, c1))));
+        _mm_store_ps(y, to_unit4(reverse_bits4(
+                            lower_bits_permutation4(_mm_load_si128(reinterpret_cast<const __m128i*>(s1)), c1))));
         for (uint32_t l = 0; l < 4 && j0 + l < m; ++l) out[j0 + l] = {x[l], y[l]};
     }
 }

@@ -66,35 +66,26 @@ struct PathState {
     }
 };
 
-// sh is set together with found = true and only read then, so it is left uninitialised: zeroing
-// the record at every path vertex (a `rep stos` of 160 bytes) was ~1 % of a bench-still frame.
 struct SurfaceResult {
-    SurfaceResult() {}
     bool found = false;
-    union {
-        SurfaceHit sh;
-    };
+    SurfaceHit sh;
     const Material* mat = nullptr;
     vec4 base{1.0f};
     vec3 additive{0.0f};  // emission of additive surfaces passed on the way
 };
 
-// Closest surface the ray "sees" in (tmin, tmax), skipping surfaces that let it through. The
-// caller's ray is not copied (a copy reads back in 16-byte loads what continue_path just wrote
-// field by field, which stalls store forwarding); only a pass-through makes a new one.
-SurfaceResult find_surface(const TraceContext& ctx, const Ray& first, int depth, const PathSampler& rng,
+// Closest surface the ray "sees" in (tmin, tmax), skipping surfaces that let it through.
+SurfaceResult find_surface(const TraceContext& ctx, Ray ray, int depth, const PathSampler& rng,
                            const CameraRay* cr, uint64_t& rays, const PathState& st) {
     SurfaceResult r;
-    const Ray* ray = &first;
-    Ray next;
     const Accel& accel = *ctx.scene->accel;
     for (int pass = 0; pass < kMaxPassThrough; ++pass) {
         Hit hit;
         ++rays;
-        if (!accel.intersect(*ray, hit)) return r;
+        if (!accel.intersect(ray, hit)) return r;
         const TriangleMesh& mesh = accel.mesh(hit.mesh);
         const Material& mat = material_of(*ctx.scene, mesh.material);
-        SurfaceHit sh = make_surface_hit(mesh, hit, *ray);
+        SurfaceHit sh = make_surface_hit(mesh, hit, ray);
         // Back faces of one-sided meshes and cut-out texels never reach here: the accel's filters
         // apply them to every ray type (renderer/accel/ray_filter.h).
         // Texture footprints (only a texture lookup reads them): the camera ray's differentials
@@ -123,14 +114,10 @@ SurfaceResult find_surface(const TraceContext& ctx, const Ray& first, int depth,
             r.base = base;
             return r;
         }
-        const float tmax = ray->tmax - hit.t;
-        next.origin = offset_for_direction(sh.p, sh.ng, ray->dir);
-        next.dir = ray->dir;
-        next.tmin = 0.0f;
-        next.tmax = tmax;
-        next.time = ray->time;
-        ray = &next;
-        if (!(tmax > 0.0f)) return r;
+        ray.origin = offset_for_direction(sh.p, sh.ng, ray.dir);
+        ray.tmin = 0.0f;
+        ray.tmax = ray.tmax - hit.t;
+        if (!(ray.tmax > 0.0f)) return r;
     }
     return r;
 }

@@ -11,16 +11,10 @@
 #include <emmintrin.h>
 
 #include <algorithm>
-#include <cstddef>
-#include <limits>
 
 #include "renderer/core/sampling.h"
 
 namespace md3r {
-
-// The rows sample_at_n stores: {wi, dist} and {radiance, pdf}, 16 bytes each.
-static_assert(offsetof(LightSample, wi) == 0 && offsetof(LightSample, dist) == 12 &&
-              offsetof(LightSample, radiance) == 16 && offsetof(LightSample, pdf) == 28);
 
 namespace {
 
@@ -73,31 +67,24 @@ Lanes to_world_normalized(const Frame& f, const Lanes& l) {
 void ConstantEnvironment::sample_at_n(const vec3&, const Frame& frame, const vec2* u, int count, LightSample* out) const {
     for (int first = 0; first < count; first += 4) {
         const int lanes = std::min(4, count - first);
-        // The lanes are assembled in registers from scalar loads (unused ones at 0.5): a 16-byte
-        // load of four scalar stores cannot be forwarded from the store buffer and stalls.
-        const vec2 half(0.5f);
-        const vec2* v = u + first;
-        const vec2& a = v[0];
-        const vec2& b = lanes > 1 ? v[1] : half;
-        const vec2& c = lanes > 2 ? v[2] : half;
-        const vec2& d = lanes > 3 ? v[3] : half;
-        const Lanes local = cosine_hemisphere4(_mm_setr_ps(a.x, b.x, c.x, d.x), _mm_setr_ps(a.y, b.y, c.y, d.y));
+        alignas(16) float ux[4] = {0.5f, 0.5f, 0.5f, 0.5f}, uy[4] = {0.5f, 0.5f, 0.5f, 0.5f};
+        for (int i = 0; i < lanes; ++i) {
+            ux[i] = u[first + i].x;
+            uy[i] = u[first + i].y;
+        }
+        const Lanes local = cosine_hemisphere4(_mm_load_ps(ux), _mm_load_ps(uy));
         const Lanes wi = to_world_normalized(frame, local);
-        // cosine_hemisphere_pdf lane by lane: z > 0 ? z / pi (as z * kInvPi) : 0 (also for NaN).
-        const __m128 pdf = _mm_and_ps(_mm_cmpgt_ps(local.z, _mm_setzero_ps()), _mm_mul_ps(local.z, _mm_set1_ps(kInvPi)));
-        // Each sample is written as two 16-byte rows, {wi, dist} and {radiance, pdf}, so that the
-        // caller's copy of a sample (sample_direct) loads what one store wrote: reloading fields
-        // stored one by one in 16-byte loads stalls store forwarding.
-        __m128 w0 = wi.x, w1 = wi.y, w2 = wi.z, w3 = _mm_set1_ps(std::numeric_limits<float>::infinity());
-        _MM_TRANSPOSE4_PS(w0, w1, w2, w3);
-        __m128 r0 = _mm_set1_ps(radiance_.x), r1 = _mm_set1_ps(radiance_.y), r2 = _mm_set1_ps(radiance_.z), r3 = pdf;
-        _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
-        const __m128 wrow[4] = {w0, w1, w2, w3}, rrow[4] = {r0, r1, r2, r3};
+        alignas(16) float x[4], y[4], z[4], lz[4];
+        _mm_store_ps(x, wi.x);
+        _mm_store_ps(y, wi.y);
+        _mm_store_ps(z, wi.z);
+        _mm_store_ps(lz, local.z);
         for (int i = 0; i < lanes; ++i) {
             LightSample& s = out[first + i];
-            _mm_storeu_ps(&s.wi.x, wrow[i]);        // wi, dist = inf
-            _mm_storeu_ps(&s.radiance.x, rrow[i]);  // radiance, pdf
-            s.delta = false;
+            s = LightSample{};
+            s.wi = vec3(x[i], y[i], z[i]);
+            s.radiance = radiance_;
+            s.pdf = cosine_hemisphere_pdf(lz[i]);
         }
     }
 }
