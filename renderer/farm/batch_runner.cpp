@@ -372,12 +372,14 @@ private:
     bool process_frame(size_t idx);
     // Renders the frame; true when its outcome is settled (false: its outputs are being written).
     bool render_one(FrameOutcome& oc, const std::vector<fs::path>& outs, const std::string& count, const std::string& main_out);
-    void hand_off_write(FrameOutcome& oc, const std::vector<fs::path>& outs, const std::string& count,
+    void hand_off_write(const FrameOutcome& oc, const std::vector<fs::path>& outs, const std::string& count,
                         const std::string& main_out, FrameJobResult res, double secs, double cpu);
     // Waits for the pending write (if any), then settles that frame like a synchronous one.
     void settle_pending_write();
+    // `written`: r's error, if any, is the frame's write's (a failure even when a stop was asked for).
     void conclude_frame(FrameOutcome& oc, Expected<FrameJobResult> r, const std::vector<fs::path>& outs,
-                        const std::string& count, const std::string& main_out, double secs, double cpu);
+                        const std::string& count, const std::string& main_out, double secs, double cpu,
+                        bool written = false);
     void record_rendered(FrameOutcome& oc, const FrameJobResult& res, double secs, const std::string& count,
                          const std::string& main_out);
     void record_failure(FrameOutcome& oc, const Error& e);
@@ -489,7 +491,7 @@ bool BatchRun::render_one(FrameOutcome& oc, const std::vector<fs::path>& outs, c
     return true;
 }
 
-void BatchRun::hand_off_write(FrameOutcome& oc, const std::vector<fs::path>& outs, const std::string& count,
+void BatchRun::hand_off_write(const FrameOutcome& oc, const std::vector<fs::path>& outs, const std::string& count,
                               const std::string& main_out, FrameJobResult res, double secs, double cpu) {
     PendingWrite p{oc, outs, count, main_out, std::move(res), secs, cpu, {}};
     p.written = std::async(std::launch::async, [write = std::move(p.res.write_outputs)] { return guarded_write(write); });
@@ -509,13 +511,14 @@ void BatchRun::settle_pending_write() {
     p.cpu += process_cpu_seconds() - cpu0;
     p.oc.seconds = p.secs;
     Expected<FrameJobResult> r = written ? Expected<FrameJobResult>(std::move(p.res)) : Expected<FrameJobResult>(fail(written.error()));
-    conclude_frame(p.oc, std::move(r), p.outs, p.count, p.main_out, p.secs, p.cpu);
+    conclude_frame(p.oc, std::move(r), p.outs, p.count, p.main_out, p.secs, p.cpu, true);
     finish_frame(p.oc);
 }
 
 // A frame whose render (and write) returned: its sidecar, then its outcome recorded.
 void BatchRun::conclude_frame(FrameOutcome& oc, Expected<FrameJobResult> r, const std::vector<fs::path>& outs,
-                              const std::string& count, const std::string& main_out, double secs, double cpu) {
+                              const std::string& count, const std::string& main_out, double secs, double cpu,
+                              bool written) {
     const int frame = oc.frame;
     if (r) {
         FrameJobResult& res = *r;
@@ -533,7 +536,7 @@ void BatchRun::conclude_frame(FrameOutcome& oc, Expected<FrameJobResult> r, cons
     }
     if (r) {
         record_rendered(oc, *r, secs, count, main_out);
-    } else if (cancel_.load()) {
+    } else if (cancel_.load() && !written) {
         err_ << "md3render: frame " << frame << " abandoned (stop requested): " << r.error().str() << std::endl;
         oc.state = FrameOutcome::State::Cancelled;
         oc.error = r.error().str();

@@ -255,9 +255,8 @@ void record_first_hit(const TraceContext& ctx, const SurfaceHit& sh, const vec3&
 // lights) with its share of the m samples each (LightSelector::samples_of), or m picks (many),
 // except that a delta light sampled on its own is sampled once (its samples would all be the same).
 // visit(d, count) gets every valid sample, blocked or not, with the number of samples its light
-// takes. `frame` is Frame(sh.n): with every
-// light sampled, a non-delta light draws its m samples in one sample_at_n call (the same samples,
-// side by side); the shadow rays and visits keep their order.
+// takes. `frame` is Frame(sh.n): with every light sampled, a non-delta light draws its samples in
+// one sample_at_n call (the same samples, side by side); the shadow rays and visits keep their order.
 template <class Visit>
 void for_each_light_sample(const TraceContext& ctx, const LightSelector& selector, const SurfaceHit& sh,
                            const Frame& frame, int depth, int m, const PathSampler& rng, float time, uint64_t& rays,

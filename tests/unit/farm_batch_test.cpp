@@ -28,6 +28,15 @@ namespace fs = std::filesystem;
 
 Unexpected fail_frame(int f) { return fail(SourceLoc{}, "frame " + std::to_string(f) + " broke"); }
 
+// What the fake renderer reports: 0.5 s, 16 spp, 2e6 rays.
+FrameJobResult fake_stats() {
+    FrameJobResult r;
+    r.seconds = 0.5;
+    r.spp = 16;
+    r.rays = 2000000;
+    return r;
+}
+
 struct Fixture {
     fs::path dir;
     std::ostringstream log, err;
@@ -52,7 +61,7 @@ struct Fixture {
                 return {};
             });
             if (!w) return w.error();
-            return FrameJobResult{0.5, 16, 2000000, 0.0};
+            return fake_stats();
         };
     }
     // Writes "frame N" atomically, as a deferred write (FrameJobResult::write_outputs).
@@ -66,7 +75,7 @@ struct Fixture {
 };
 
 FrameJobResult deferred(std::function<Expected<void>()> write) {
-    FrameJobResult r{0.5, 16, 2000000, 0.0};
+    FrameJobResult r = fake_stats();
     r.write_outputs = std::move(write);
     return r;
 }
@@ -448,6 +457,25 @@ TEST(FarmBatch, AStopFinishesTheWriteInFlight) {
     EXPECT_TRUE(fs::exists(fx.sidecar(1)));
     EXPECT_FALSE(fs::exists(fx.out(2)));
     EXPECT_EQ(sum.rendered, 1);
+}
+
+TEST(FarmBatch, AWriteThatFailsDuringAStopIsAFailureNotAnAbandonedFrame) {
+    Fixture fx("farm_batch_write_fails_stopping", {1, 2});
+    std::atomic<bool> cancel{false};
+    fx.opt.cancel = &cancel;
+    fx.opt.install_signal_handlers = false;
+    const int status = run_batch(fx.opt, [&](int f, const std::atomic<bool>&) -> Expected<FrameJobResult> {
+        if (f == 2) {
+            cancel = true;
+            return fail(SourceLoc{}, "abandoned");
+        }
+        return deferred([&]() -> Expected<void> { return fail(SourceLoc{fx.out(1).string()}, "disk said no"); });
+    });
+    EXPECT_EQ(status, 130);
+    const std::string e = fx.err.str();
+    EXPECT_NE(e.find("frame 1 FAILED: " + fx.out(1).string() + ": disk said no"), std::string::npos) << e;
+    EXPECT_NE(e.find("frame 2 abandoned (stop requested)"), std::string::npos) << e;
+    EXPECT_NE(test::read_text(fx.sidecar(1)).find("\"exit\": 1"), std::string::npos);
 }
 
 TEST(FarmBatch, RemovesStaleTempFilesOfDeadWritersAtStart) {
