@@ -9,8 +9,9 @@
 //       Transient); Slurm's RequeueExit=75 requeues such a task. A hard failure (1) wins over 75.
 //       Permission errors (EACCES, EPERM, EROFS) are permanent: requeueing cannot fix them.
 //   130 / 143  stopped by SIGINT / SIGTERM (128 + signal) after the frame in flight finished or
-//       abandoned itself (the callback sees `cancel`) and the outputs being written were written. A second signal exits at once (128 + signal);
-//       atomic writes still leave no partial frame, only a temp file cleaned at the next start.
+//       abandoned itself (the callback sees `cancel`) and the outputs being written were written. A
+//       second signal exits at once (128 + signal); atomic writes still leave no partial frame, only
+//       a temp file cleaned at the next start.
 #pragma once
 
 #include <atomic>
