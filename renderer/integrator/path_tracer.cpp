@@ -265,8 +265,11 @@ void for_each_light_sample(const TraceContext& ctx, const LightSelector& selecto
     const int n = nee_count(selector, lights);
     const bool batched = selector.sample_all() && !delta_only;
     int mk[LightSelector::kSampleAllMax];  // samples of light k (sample_all), else m picks
-    for (int k = 0; k < n && selector.sample_all(); ++k)
-        mk[k] = lights[k]->delta() ? 1 : selector.samples_of(k, m, sh.p, sh.n);
+    if (selector.sample_all()) {
+        selector.samples_of_all(m, sh.p, sh.n, mk);
+        for (int k = 0; k < n; ++k)
+            if (lights[k]->delta()) mk[k] = 1;
+    }
     // Storage for the batched samples, left uninitialised (sample_at_n assigns every one it is given).
     union Batch {
         Batch() {}

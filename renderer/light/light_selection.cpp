@@ -28,12 +28,24 @@ float LightSelector::probability(int i, const vec3& p, const vec3& n) const {
     return kUniformShare * uniform + (1.0f - kUniformShare) * importance(i, p, n) / total;
 }
 
+int LightSelector::share_of_budget(int i, int budget, float total, const vec3& p, const vec3& n) const {
+    const float share = importance(i, p, n) / total * (*lights_)[static_cast<size_t>(i)]->hemisphere_share(p);
+    return std::clamp(static_cast<int>(std::lround(static_cast<float>(budget) * share)), 1, budget);
+}
+
 int LightSelector::samples_of(int i, int budget, const vec3& p, const vec3& n) const {
     if (budget <= 1 || lights_->size() <= 1 || !sample_all()) return std::max(budget, 1);
     const float total = total_importance(p, n);
     if (!(total > 0.0f)) return budget;
-    const float share = importance(i, p, n) / total * (*lights_)[static_cast<size_t>(i)]->hemisphere_share(p);
-    return std::clamp(static_cast<int>(std::lround(static_cast<float>(budget) * share)), 1, budget);
+    return share_of_budget(i, budget, total, p, n);
+}
+
+void LightSelector::samples_of_all(int budget, const vec3& p, const vec3& n, int* out) const {
+    const int count = static_cast<int>(lights_->size());
+    const bool whole = budget <= 1 || count <= 1 || !sample_all();
+    const float total = whole ? 0.0f : total_importance(p, n);
+    for (int i = 0; i < count; ++i)
+        out[i] = whole ? std::max(budget, 1) : !(total > 0.0f) ? budget : share_of_budget(i, budget, total, p, n);
 }
 
 int LightSelector::pick(float u, const vec3& p, const vec3& n, float& prob) const {

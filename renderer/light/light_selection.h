@@ -36,6 +36,9 @@ public:
     // budget, as does every light where none has an importance (or with uniform selection).
     // Deterministic in (p, n), so the BSDF sample's MIS weight at the next vertex finds the same count.
     int samples_of(int i, int budget, const vec3& p, const vec3& n) const;
+    // samples_of for every light at once (out[i], i < lights.size() <= kSampleAllMax), the lights'
+    // importances summed once.
+    void samples_of_all(int budget, const vec3& p, const vec3& n, int* out) const;
 
 private:
     const LightList* lights_;
@@ -43,6 +46,8 @@ private:
     // Sum of the lights' importances at (p, n); 0 when selection is uniform there.
     float total_importance(const vec3& p, const vec3& n) const;
     float importance(int i, const vec3& p, const vec3& n) const;
+    // samples_of's count for light i, given the lights' total importance at (p, n) (> 0).
+    int share_of_budget(int i, int budget, float total, const vec3& p, const vec3& n) const;
 };
 
 }  // namespace md3r

@@ -212,38 +212,45 @@ Expected<void> ShotState::update(std::span<const double> times, const std::array
     return accel_->commit_frame();
 }
 
-bool ShotState::character_bounds(vec3& lo, vec3& hi) const {
+namespace {
+
+// Bounds of every character vertex, its position read by at(mesh, v); false when there is no vertex
+// or when usable(mesh) is false for a mesh with vertices.
+template <class Characters, class Usable, class At>
+bool bounds_of_characters(const Characters& characters, Usable usable, At at, vec3& lo, vec3& hi) {
     lo = vec3(1e30f);
     hi = vec3(-1e30f);
     bool any = false;
-    for (auto& c : characters_)
-        for (auto& b : c->meshes.surfaces)
+    for (auto& c : characters)
+        for (auto& b : c->meshes.surfaces) {
+            if (b.mesh->num_vertices == 0) continue;
+            if (!usable(*b.mesh)) return false;
             for (uint32_t v = 0; v < b.mesh->num_vertices; ++v) {
-                vec3 p = b.mesh->position(0, v);
+                const vec3 p = at(*b.mesh, v);
                 lo = glm::min(lo, p);
                 hi = glm::max(hi, p);
                 any = true;
             }
+        }
     return any;
 }
 
+}  // namespace
+
+bool ShotState::character_bounds(vec3& lo, vec3& hi) const {
+    return bounds_of_characters(
+        characters_, [](const auto&) { return true; }, [](const auto& mesh, uint32_t v) { return mesh.position(0, v); },
+        lo, hi);
+}
+
 bool ShotState::character_bounds_at_neighbour(int which, vec3& lo, vec3& hi) const {
-    lo = vec3(1e30f);
-    hi = vec3(-1e30f);
-    bool any = false;
-    for (auto& c : characters_)
-        for (auto& b : c->meshes.surfaces) {
-            if (b.mesh->num_vertices == 0) continue;
-            if (!b.mesh->has_frame_positions(which)) return false;
-            const std::vector<float>& p = b.mesh->frame_positions[static_cast<size_t>(which)];
-            for (uint32_t v = 0; v < b.mesh->num_vertices; ++v) {
-                const vec3 q(p[3 * v], p[3 * v + 1], p[3 * v + 2]);
-                lo = glm::min(lo, q);
-                hi = glm::max(hi, q);
-                any = true;
-            }
-        }
-    return any;
+    return bounds_of_characters(
+        characters_, [which](const auto& mesh) { return mesh.has_frame_positions(which); },
+        [which](const auto& mesh, uint32_t v) {
+            const std::vector<float>& p = mesh.frame_positions[static_cast<size_t>(which)];
+            return vec3(p[3 * v], p[3 * v + 1], p[3 * v + 2]);
+        },
+        lo, hi);
 }
 
 }  // namespace md3r

@@ -145,6 +145,20 @@ TEST(Mis, DeltaSunIsLitInEveryMode) {
     }
 }
 
+// `runs` renders (16x16 px, 16 spp, direct light only) of the red channel at `light_samples`, each
+// with its own seed (from seed_base).
+std::vector<std::vector<float>> direct_light_runs(TestScene& ts, int light_samples, int runs, int seed_base) {
+    std::vector<std::vector<float>> out;
+    for (int k = 0; k < runs; ++k) {
+        RenderSettings s = box_settings(16, 16, 16);
+        s.max_depth = 1;
+        s.light_samples = light_samples;
+        s.seed = static_cast<uint64_t>(seed_base + k + 100 * light_samples);
+        out.push_back(channel(ts.render(s), "R"));
+    }
+    return out;
+}
+
 // More shadow-ray samples at the first hit (render.light_samples) combine with the BSDF sample by
 // the multi-sample power heuristic: the mean is unchanged and the noise falls. Per pixel over 16
 // independent renders each, |mean_1 - mean_4| < 5 stderr; and 4 samples must cut the pixels'
@@ -154,18 +168,7 @@ TEST(Mis, MoreLightSamplesAtTheFirstHitKeepTheMeanAndCutTheNoise) {
     sc.ts.scene.camera.width = 16;
     sc.ts.scene.camera.height = 16;
     constexpr int kRuns = 16;
-    auto runs_with = [&](int light_samples) {
-        std::vector<std::vector<float>> runs;
-        for (int k = 0; k < kRuns; ++k) {
-            RenderSettings s = box_settings(16, 16, 16);
-            s.max_depth = 1;
-            s.light_samples = light_samples;
-            s.seed = 2000 + k + 100 * light_samples;
-            runs.push_back(channel(sc.ts.render(s), "R"));
-        }
-        return runs;
-    };
-    const auto one = runs_with(1), four = runs_with(4);
+    const auto one = direct_light_runs(sc.ts, 1, kRuns, 2000), four = direct_light_runs(sc.ts, 4, kRuns, 2000);
     int bad = 0;
     double sd1 = 0.0, sd4 = 0.0;
     for (size_t i = 0; i < 256; ++i) {
@@ -206,14 +209,8 @@ TEST(Mis, SharedLightSamplesOfTwoLightsKeepTheMean) {
     constexpr int kRuns = 16, kPixels = 256;
     auto pixel_means = [&](int light_samples) {
         std::vector<double> mean(kPixels, 0.0);
-        for (int k = 0; k < kRuns; ++k) {
-            RenderSettings s = box_settings(16, 16, 16);
-            s.max_depth = 1;
-            s.light_samples = light_samples;
-            s.seed = 3000 + k + 100 * light_samples;
-            const auto r = channel(ts.render(s), "R");
+        for (const auto& r : direct_light_runs(ts, light_samples, kRuns, 3000))
             for (int i = 0; i < kPixels; ++i) mean[i] += r[i] / kRuns;
-        }
         return mean;
     };
     const auto one = pixel_means(1), four = pixel_means(4);

@@ -52,24 +52,20 @@ struct Fixture {
         opt.host = "testhost";
     }
     fs::path out(int f) const { return dir / *expand_frame_pattern("f.####.exr", f); }
-    // A fake renderer that writes "frame N" atomically, like the real one.
-    FrameRenderFn writer() {
-        return [this](int f, const std::atomic<bool>&) -> Expected<FrameJobResult> {
-            rendered.push_back(f);
-            auto w = write_file_atomic(out(f), [f](const fs::path& tmp) -> Expected<void> {
-                std::ofstream(tmp) << "frame " << f;
-                return {};
-            });
-            if (!w) return w.error();
-            return fake_stats();
-        };
-    }
-    // Writes "frame N" atomically, as a deferred write (FrameJobResult::write_outputs).
+    // Writes "frame N" atomically (also as a deferred write, FrameJobResult::write_outputs).
     Expected<void> write_now(int f) {
         return write_file_atomic(out(f), [f](const fs::path& tmp) -> Expected<void> {
             std::ofstream(tmp) << "frame " << f;
             return {};
         });
+    }
+    // A fake renderer that writes each frame at once, like the real one before deferred writes.
+    FrameRenderFn writer() {
+        return [this](int f, const std::atomic<bool>&) -> Expected<FrameJobResult> {
+            rendered.push_back(f);
+            if (auto w = write_now(f); !w) return w.error();
+            return fake_stats();
+        };
     }
     fs::path sidecar(int f) const { return fs::path(out(f)) += ".json"; }
 };

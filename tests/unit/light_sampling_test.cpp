@@ -220,4 +220,24 @@ TEST(LightSelection, FirstHitSamplesFollowTheLightsShares) {
     EXPECT_NEAR(SphereLight(vec3(0, 2, 0), 1.2f, vec3(1.0f)).hemisphere_share(p), 0.2f, 1e-6f);
 }
 
+// samples_of_all (the first hit's loop) gives each light what samples_of gives it alone.
+TEST(LightSelection, AllLightsCountsAreEachLightsOwn) {
+    const vec3 p(0.0f), n(0.0f, 1.0f, 0.0f);
+    LightList three = {std::make_shared<ConstantEnvironment>(vec3(3.0f)), std::make_shared<SunLight>(n, 0.53f, vec3(kPi)),
+                       std::make_shared<SphereLight>(vec3(0, 2, 0), 1.2f, vec3(0.1f))};
+    for (const LightSelection mode : {LightSelection::Importance, LightSelection::Uniform})
+        for (const vec3 normal : {n, -n, vec3(1, 0, 0)})
+            for (const int budget : {1, 4, 8}) {
+                const LightSelector sel(three, mode);
+                int all[LightSelector::kSampleAllMax] = {};
+                sel.samples_of_all(budget, p, normal, all);
+                for (int i = 0; i < 3; ++i) EXPECT_EQ(all[i], sel.samples_of(i, budget, p, normal)) << i << " " << budget;
+            }
+    const LightSelector sel(three);
+    int all[LightSelector::kSampleAllMax] = {};
+    sel.samples_of_all(4, p, n, all);
+    EXPECT_GT(all[0], 1);  // the sky takes more than the sun's one
+    EXPECT_EQ(all[1], 1);
+}
+
 }  // namespace md3r
