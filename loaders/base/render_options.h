@@ -13,8 +13,10 @@ namespace md3r {
 
 // Pixel reconstruction filter (renderer/film/filter.h).
 enum class FilterKind { Box, Gaussian, BlackmanHarris };
-// Random numbers of a camera sample (renderer/core/path_sampler.h): Sobol, or independent (tests).
-enum class SamplerKind : uint8_t { Sobol, Independent };
+// Random numbers of a camera sample (renderer/core/path_sampler.h): Sobol per pixel, Sobol shared by
+// a tile's pixels in a scrambled Z order (blue-noise error, renderer/core/zsobol.h), or independent
+// (tests).
+enum class SamplerKind : uint8_t { Sobol, ZSobol, Independent };
 
 struct RenderOptions {
     int width = 960, height = 540;

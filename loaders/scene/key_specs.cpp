@@ -22,7 +22,7 @@ void add_render_keys(std::vector<KeySpec>& v) {
         {"render.threads", "int", "0", "worker threads, 0 = all hardware threads (0..1024)"},
         {"render.filter", "string", "\"gaussian\"", "pixel filter: box, gaussian, blackman-harris"},
         {"render.filter_radius", "float", "1.5", "filter radius in pixels (> 0 and <= 8)"},
-        {"render.sampler", "string", "\"sobol\"", "sobol (Owen-scrambled, low discrepancy) or independent"},
+        {"render.sampler", "string", "\"sobol\"", "sobol (Owen-scrambled, low discrepancy, per pixel), zsobol (the same shared by a tile in a scrambled Z order: blue-noise error) or independent"},
         {"render.adaptive", "bool", "true", "adaptive sampling: pixels stop when they and their neighbours have converged (spp is the cap; docs/sampling.md)"},
         {"render.noise_threshold", "float", "0.01", "adaptive: relative noise at which a pixel stops (> 0, <= 1)"},
         {"render.min_spp", "int", "0", "adaptive: samples before the first test, 0 = max(16, spp / 16)"},

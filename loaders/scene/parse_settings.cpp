@@ -79,7 +79,7 @@ void parse_render(TableReader& r, SceneRender& out) {
     r.get_enum("filter", out.filter,
                {{"box", FilterKind::Box}, {"gaussian", FilterKind::Gaussian}, {"blackman-harris", FilterKind::BlackmanHarris}});
     r.get_float("filter_radius", out.filter_radius, {0.0, 8.0, false, true});
-    r.get_enum("sampler", out.sampler, {{"sobol", SamplerKind::Sobol}, {"independent", SamplerKind::Independent}});
+    r.get_enum("sampler", out.sampler, {{"sobol", SamplerKind::Sobol}, {"zsobol", SamplerKind::ZSobol}, {"independent", SamplerKind::Independent}});
     r.get_enum("bvh_update", out.bvh_update,
                {{"auto", SceneBvhUpdate::Auto}, {"refit", SceneBvhUpdate::Refit}, {"rebuild", SceneBvhUpdate::Rebuild}});
     r.get_bool("transparent_film", out.transparent_film);

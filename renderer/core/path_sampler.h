@@ -128,10 +128,12 @@ public:
     // The key of a pixel's streams (compute once per pixel).
     static uint64_t pixel_key(uint64_t seed, int frame, int x, int y) { return SampleRng(seed, frame, x, y, -1).key(); }
 
-    // `seeds` belongs to pixel (x, y) and outlives the sampler.
-    PathSampler(SamplerKind kind, const PixelSeeds& seeds, uint64_t seed, int frame, int x, int y, int sample)
-        : kind_(kind), seeds_(&seeds), index_(static_cast<uint32_t>(sample)),
-          rev_index_(sobol_detail::reverse_bits(static_cast<uint32_t>(sample))) {
+    // `seeds` belongs to pixel (x, y) (with the zsobol sampler: to its tile, and the pixel's samples
+    // start at `index_base` of the tile's sequence, renderer/core/zsobol.h) and outlives the sampler.
+    PathSampler(SamplerKind kind, const PixelSeeds& seeds, uint64_t seed, int frame, int x, int y, int sample,
+                uint32_t index_base = 0)
+        : kind_(kind), seeds_(&seeds), index_(index_base + static_cast<uint32_t>(sample)),
+          rev_index_(sobol_detail::reverse_bits(index_base + static_cast<uint32_t>(sample))) {
         if (kind_ == SamplerKind::Independent) rng_ = SampleRng(seed, frame, x, y, sample);
     }
 

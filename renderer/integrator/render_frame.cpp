@@ -13,6 +13,7 @@
 #include <tbb/task_arena.h>
 
 #include "renderer/core/tiles.h"
+#include "renderer/core/zsobol.h"
 #include "renderer/film/film.h"
 #include "renderer/film/matte_film.h"
 #include "renderer/integrator/adaptive_passes.h"
@@ -98,10 +99,13 @@ struct PixelSampling {
         // Cranley–Patterson shift (the Sobol sampler's dimension 4 is stratified already).
         const uint64_t pixel_key = PathSampler::pixel_key(settings.seed, settings.frame, x, y);
         const float shift = SampleRng(pixel_key).uniform(4);
-        const PixelSeeds seeds(pixel_key);
+        const ZSobolPixel block = settings.sampler == SamplerKind::ZSobol
+                                      ? zsobol_pixel(settings.seed, settings.frame, x, y, settings.spp)
+                                      : ZSobolPixel{pixel_key, 0};
+        const PixelSeeds seeds(block.tile_key);
         const float spp_f = static_cast<float>(settings.spp);
         for (int s = range.begin; s < range.end; ++s) {
-            const PathSampler rng(settings.sampler, seeds, settings.seed, settings.frame, x, y, s);
+            const PathSampler rng(settings.sampler, seeds, settings.seed, settings.frame, x, y, s, block.base);
             const FilterSampler::Offset fo = filter.sample(rng.uniform2(0));
             const vec2 off = fo.offset;
             const float w = fo.weight;

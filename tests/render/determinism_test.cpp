@@ -40,25 +40,28 @@ TEST(Determinism, ImageHashIndependentOfThreadsAndTileSize) {
     ts.scene.lights.push_back(std::make_shared<SunLight>(vec3(1, 2, 1), 0.53f, vec3(3.0f)));
     ts.scene.lights.push_back(std::make_shared<SphereLight>(vec3(-2, 2.5f, 1), 0.3f, vec3(10.0f)));
     look(ts.scene.camera, vec3(0, 2, 5), vec3(0, 0.8f, 0), vec3(0, 1, 0), 45.0f);
-    RenderSettings s;
-    s.width = 37;
-    s.height = 23;
-    s.spp = 6;
-    s.seed = 3;
-    s.threads = 1;
-    s.tile_size = 16;
-    const uint64_t h1 = image_hash(ts.render(s));
-    s.threads = 2;
-    const uint64_t h2 = image_hash(ts.render(s));
-    s.tile_size = 7;
-    const uint64_t h3 = image_hash(ts.render(s));
-    s.tile_size = 64;
-    const uint64_t h4 = image_hash(ts.render(s));
-    EXPECT_EQ(h1, h2);
-    EXPECT_EQ(h1, h3);
-    EXPECT_EQ(h1, h4);
-    s.seed = 4;
-    EXPECT_NE(image_hash(ts.render(s)), h1);
+    for (const SamplerKind sampler : {SamplerKind::Sobol, SamplerKind::ZSobol, SamplerKind::Independent}) {
+        RenderSettings s;
+        s.width = 37;
+        s.height = 23;
+        s.spp = 6;
+        s.seed = 3;
+        s.sampler = sampler;
+        s.threads = 1;
+        s.tile_size = 16;
+        const uint64_t h1 = image_hash(ts.render(s));
+        s.threads = 2;
+        const uint64_t h2 = image_hash(ts.render(s));
+        s.tile_size = 7;
+        const uint64_t h3 = image_hash(ts.render(s));
+        s.tile_size = 64;
+        const uint64_t h4 = image_hash(ts.render(s));
+        EXPECT_EQ(h1, h2) << int(sampler);
+        EXPECT_EQ(h1, h3) << int(sampler);
+        EXPECT_EQ(h1, h4) << int(sampler);
+        s.seed = 4;
+        EXPECT_NE(image_hash(ts.render(s)), h1) << int(sampler);
+    }
 }
 
 TEST(Determinism, ReportsRayCountsAndHonoursCancel) {
