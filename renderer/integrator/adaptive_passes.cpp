@@ -21,9 +21,15 @@ AdaptivePasses::AdaptivePasses(const RenderSettings& s, int width, int height)
     active_.assign(n, 1);
 }
 
-void AdaptivePasses::add(int x, int y, int s, const vec3& weighted, float weight) {
+void AdaptivePasses::add(int x, int y, int s, const vec3& weighted, float weight, float object) {
     if (!on_) return;
     Sums& p = sums_[index(x, y)];
+    if (s == 0) p.first_object = object;
+    if (object == p.first_object) {
+        p.first += weighted;
+        p.first_weight += weight;
+    }
+    ++p.count;
     p.whole += weighted;
     p.whole_weight += weight;
     if (s + 1 == first_half_) {
@@ -32,12 +38,25 @@ void AdaptivePasses::add(int x, int y, int s, const vec3& weighted, float weight
     }
 }
 
+// The error of a coverage edge's mean if its samples were independent: the difference between the
+// mean of the samples that saw the first sample's object and the mean of the others, times the
+// standard deviation of the fraction a that saw it, sqrt(a (1 - a) / n); 0 where every sample saw
+// one object. Stratified samples do better, so this over-estimates, on the pixels the denoiser
+// cannot help.
+vec3 AdaptivePasses::coverage_error(const Sums& p) {
+    const float rest_weight = p.whole_weight - p.first_weight;
+    if (!(p.first_weight > 0.0f) || !(rest_weight > 0.0f) || p.count < 1) return vec3(0.0f);
+    const float a = p.first_weight / p.whole_weight;
+    const vec3 between = glm::abs(p.first / p.first_weight - (p.whole - p.first) / rest_weight);
+    return between * std::sqrt(a * (1.0f - a) / static_cast<float>(p.count));
+}
+
 bool AdaptivePasses::passes_test(const Sums& p) const {
     if (!(p.whole_weight > 0.0f) || !(p.half_weight > 0.0f)) return false;
     const vec3 whole = p.whole / p.whole_weight, half = p.half / p.half_weight;
-    const vec3 d = glm::abs(whole - half);
-    const float err = (d.r + d.g + d.b) / (1e-4f + std::sqrt(std::max(0.0f, whole.r + whole.g + whole.b)));
-    return err < threshold_;
+    const vec3 d = glm::abs(whole - half), c = coverage_error(p);
+    const float scale = 1e-4f + std::sqrt(std::max(0.0f, whole.r + whole.g + whole.b));
+    return std::max(d.r + d.g + d.b, c.r + c.g + c.b) / scale < threshold_;
 }
 
 void AdaptivePasses::end_pass(size_t k) {

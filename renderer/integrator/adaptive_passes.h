@@ -10,7 +10,11 @@
 // Sobol sequence, so their difference is noise, not the difference between two parts of the pixel's
 // footprint, which an even/odd split of that sequence measures. A pixel stops when it and its eight
 // neighbours that are still active all pass (err < noise_threshold): a pixel whose samples agree by
-// chance beside noisy neighbours keeps sampling. Decisions are taken between passes from the
+// chance beside noisy neighbours keeps sampling. At a coverage edge (the pixel's samples saw more
+// than one object) the halves can agree by chance too, as when the few samples that hit a
+// silhouette split evenly between them; there the test also takes the error the mix of objects
+// would have with independent samples (coverage_error), and the larger of the two must pass.
+// Decisions are taken between passes from the
 // pixels' own sums, so a frame is bit-identical for any thread count and tile size.
 #pragma once
 
@@ -36,8 +40,9 @@ public:
     bool active(int x, int y) const { return !on_ || active_[index(x, y)] != 0; }
     bool last_pass(size_t k) const { return k + 1 >= passes_.size(); }
 
-    // Camera sample s of pixel (x, y): its filter-weighted radiance and weight, in sample order.
-    void add(int x, int y, int s, const vec3& weighted, float weight);
+    // Camera sample s of pixel (x, y): its filter-weighted radiance and weight, in sample order, and
+    // the object it saw first (FilmSample::ids[0]: the object id + 1, 0 for none).
+    void add(int x, int y, int s, const vec3& weighted, float weight, float object = 0.0f);
     // After pass k (not the last): tests the active pixels at the pass's end and keeps active those
     // that failed and their neighbours; the sums so far become the next test's first half.
     void end_pass(size_t k);
@@ -48,8 +53,13 @@ private:
         float whole_weight = 0.0f;
         vec3 half{0.0f};
         float half_weight = 0.0f;
+        float first_object = 0.0f;  // the object the pixel's first sample saw
+        vec3 first{0.0f};           // the samples that saw it: weighted radiance and weight
+        float first_weight = 0.0f;
+        int count = 0;              // samples
     };
     size_t index(int x, int y) const { return static_cast<size_t>(y) * static_cast<size_t>(width_) + x; }
+    static vec3 coverage_error(const Sums& p);
     bool passes_test(const Sums& p) const;
 
     bool on_;

@@ -129,7 +129,7 @@ struct PixelSampling {
             if (groups.enabled() && !fs.catcher) groups.add(x, y, fs.groups, w);
             if (mattes_on) pixel_mattes.add(fs.crypto, fs.hit, w);
             ++c.traced;
-            adaptive.add(x, y, s, convergence_signal(fs) * w, w);
+            adaptive.add(x, y, s, convergence_signal(fs) * w, w, fs.ids[0]);
         }
     }
 };

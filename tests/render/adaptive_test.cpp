@@ -130,6 +130,27 @@ TEST(AdaptiveSampling, NeighboursOfANoisyPixelKeepSamplingTheRestStops) {
             EXPECT_EQ(ap.active(x, y), x <= 2 && y <= 2) << x << "," << y;
 }
 
+// A silhouette pixel whose two samples on the character fall one in each half: the halves agree
+// (mean 0.75 in both), so the half test alone passes it. Its samples saw two objects, and the
+// error that mix has (coverage_error: 0.3 of the level here, threshold 0.01) keeps it and its
+// neighbours sampling. The same values on one object pass.
+TEST(AdaptiveSampling, ACoverageEdgeWhoseHalvesAgreeByChanceKeepsSampling) {
+    for (const bool two_objects : {true, false}) {
+        AdaptivePasses ap(rule_settings(), 5, 5);
+        for (int y = 0; y < 5; ++y)
+            for (int x = 0; x < 5; ++x)
+                for (int s = 0; s < 8; ++s) {
+                    const bool on_character = x == 1 && y == 1 && (s == 1 || s == 5);
+                    const float object = on_character && two_objects ? 1.0f : 0.0f;  // 0: the sky
+                    ap.add(x, y, s, vec3(on_character ? 0.0f : 1.0f), 1.0f, object);
+                }
+        ap.end_pass(0);
+        for (int y = 0; y < 5; ++y)
+            for (int x = 0; x < 5; ++x)
+                EXPECT_EQ(ap.active(x, y), two_objects && x <= 2 && y <= 2) << two_objects << " " << x << "," << y;
+    }
+}
+
 TEST(AdaptiveSampling, TheTestComparesTheFirstHalfWithTheWholeNotEvenWithOdd) {
     // Samples alternating between two values (what an even/odd split of a stratified sequence sees
     // across a pixel's footprint) have the same mean in both halves of the run: converged. A run whose
