@@ -16,7 +16,8 @@
 //   bench_denoise REF.exr FRAME.exr... [--temporal] [--temporal-radius T] [--zero-motion] [--radius R] [--patch F] [--k K] [--albedo-feature]
 //                 [--position] [--second-pass] [--second-k K] [--no-regression] [--no-demod]
 //                 [--no-feature-weights] [--no-blend] [--no-demod-raw] [--albedo-eps E] [--interior-eps E]
-//                 [--dump PREFIX] [--threads N] ...
+//                 [--dump PREFIX] [--by-spp] [--threads N] ...
+// --by-spp (adaptive frames) bins each region's error by the spp AOV (bench_denoise_spp.h).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -27,6 +28,7 @@
 #include <vector>
 
 #include "renderer/denoise/frame_denoise.h"
+#include "tests/bench/bench_denoise_spp.h"
 #include "renderer/denoise/kernels.h"
 #include "renderer/output/exr_writer.h"
 
@@ -189,6 +191,7 @@ struct BenchArgs {
     DenoiseOptions opt;
     bool temporal = false;
     std::string dump;
+    bool by_spp = false;
     std::vector<std::string> files;
 };
 
@@ -225,6 +228,7 @@ BenchArgs parse_args(int argc, char** argv) {
         else if (a == "--temporal-radius") opt.temporal_radius = std::stoi(next());
         else if (a == "--zero-motion") g_zero_motion = true;
         else if (a == "--dump") args.dump = next();
+        else if (a == "--by-spp") args.by_spp = true;
         else files.push_back(a);
     }
     return args;
@@ -277,6 +281,7 @@ int main(int argc, char** argv) {
         Region halves[7];  // (half0 - half1) / 2: the noise the halves predict for the noisy beauty
         compare(img, "half0.", img, "half1.", character, halves, &edge);
         print_frame(files[f + 1], raw, den, halves, wall, cpu);
+        if (args.by_spp) bench::print_by_spp(img, ref, character, edge);
         if (!args.dump.empty()) dump_frame(args.dump + std::to_string(f) + ".bin", ref, img, character, edge);
     }
     if (frames.size() > 1) {
