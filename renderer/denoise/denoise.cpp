@@ -7,7 +7,6 @@
 #include <string>
 #include <utility>
 
-#include "renderer/denoise/blend.h"
 #include "renderer/denoise/kernels.h"
 
 namespace md3r {
@@ -22,7 +21,6 @@ struct denoise_detail::PreparedInputs {
     Plane var;                     // their per-half variance
     std::vector<float> color[2];   // the raw colour halves (error blend)
     std::vector<float> beauty;     // the noisy beauty (may be empty: mean of the halves)
-    std::vector<float> spp;        // samples per pixel (may be empty: uniform)
 };
 
 namespace {
@@ -54,14 +52,15 @@ Expected<void> check_input(const DenoiseInput& in, const std::string& src) {
     const Item items[] = {{&in.color[0], "half0 colour", 3},  {&in.color[1], "half1 colour", 3},
                           {&in.albedo[0], "half0 albedo", 3}, {&in.albedo[1], "half1 albedo", 3},
                           {&in.normal[0], "half0 normal", 3}, {&in.normal[1], "half1 normal", 3},
-                          {&in.depth, "depth", 1},            {&in.beauty, "beauty", 3},
-                          {&in.spp, "spp", 1}};
+                          {&in.depth, "depth", 1},            {&in.beauty, "beauty", 3}};
     for (const Item& it : items) {
-        if ((it.v == &in.beauty || it.v == &in.spp) && it.v->empty()) continue;  // optional
+        if (it.v == &in.beauty && in.beauty.empty()) continue;  // optional
         if (auto r = check_buffer(*it.v, it.name, w, h, it.c, src); !r) return fail(r.error());
     }
     return {};
 }
+
+float sq(float v) { return v * v; }
 
 Plane plane_of(const std::vector<float>& v, int w, int h, int c) {
     Plane p(w, h, c);
@@ -140,11 +139,47 @@ Plane divisor_of(const Plane& albedo, const DenoiseInput& in, const DenoiseOptio
     return d;
 }
 
+// Per pixel, the weight of the filtered result against the noisy one, from the two halves: each half
+// filtered (F_k) is compared with the other, independent half (C_1-k), whose noise adds its own
+// variance: E[(F_0 - C_1)^2] ~ MSE(F_0) + var(C_1). So over a (2s+1)^2 box, MSE(filtered) ~
+// mean((F_0 - C_1)^2 + (F_1 - C_0)^2) / 2 - mean((C_0 - C_1)^2) / 2, and MSE(noisy mean) ~
+// mean((C_0 - C_1)^2) / 4. The blend weights each by the other's error (inverse-error weighting),
+// so where the filter blurs detail that is not noise (emission, features the AOVs lack) the noisy
+// value comes back. Returns t per pixel: output = t * filtered + (1 - t) * noisy.
+std::vector<float> blend_weights(const std::vector<float> (&color)[2], int w, int h, const Plane& F0, const Plane& F1,
+                                 int s, int threads) {
+    std::vector<float> ed(static_cast<size_t>(w) * h), er(ed.size()), t(ed.size());
+    for (size_t i = 0; i < ed.size(); ++i) {
+        float a = 0.0f, b = 0.0f;
+        for (int c = 0; c < 3; ++c) {
+            const size_t j = i * 3 + c;
+            const float c0 = color[0][j], c1 = color[1][j];
+            a += 0.5f * (sq(F0.v[j] - c1) + sq(F1.v[j] - c0));
+            b += sq(c0 - c1);
+        }
+        ed[i] = a;
+        er[i] = b;
+    }
+    denoise_detail::parallel_rows(h, threads, [&](int y) {
+        for (int x = 0; x < w; ++x) {
+            double a = 0.0, b = 0.0;
+            int n = 0;
+            for (int qy = std::max(0, y - s); qy <= std::min(h - 1, y + s); ++qy)
+                for (int qx = std::max(0, x - s); qx <= std::min(w - 1, x + s); ++qx, ++n) {
+                    a += ed[static_cast<size_t>(qy) * w + qx];
+                    b += er[static_cast<size_t>(qy) * w + qx];
+                }
+            const double mse_f = std::max(0.0, (a - 0.5 * b) / n), mse_r = 0.25 * b / n;
+            t[static_cast<size_t>(y) * w + x] = mse_f + mse_r > 0.0 ? static_cast<float>(mse_r / (mse_f + mse_r)) : 1.0f;
+        }
+    });
+    return t;
+}
+
 // The regression's parameters from the options.
 denoise_detail::RegressionParams regression_params(const DenoiseOptions& opt) {
     denoise_detail::RegressionParams rp;
     rp.r = opt.radius;
-    rp.stride = std::max(1, opt.stride);
     rp.f = opt.patch;
     rp.k = opt.k;
     rp.first_order = opt.regression;
@@ -211,7 +246,6 @@ Expected<PreparedDenoiseFrame> prepare_denoise(DenoiseInput in, const DenoiseOpt
     p->var = denoise_detail::half_variance(p->c[0], p->c[1], opt.threads);
     for (int k = 0; k < 2; ++k) p->color[k] = std::move(in.color[k]);
     p->beauty = std::move(in.beauty);
-    p->spp = std::move(in.spp);
     PreparedDenoiseFrame out;
     out.width = w;
     out.height = h;
@@ -235,12 +269,7 @@ Expected<DenoiseOutput> denoise_temporal(const PreparedDenoiseFrame& current, co
     const Plane& div = in.div;
     const Plane* c = in.c;
     const Plane& var = in.var;
-    denoise_detail::RegressionParams rp = regression_params(opt);
-    if (opt.fit_spp_power != 0.0f && !in.spp.empty()) {
-        rp.spp = &in.spp;
-        rp.spp_power = opt.fit_spp_power;
-        rp.spp_cap = opt.fit_spp_cap;
-    }
+    const denoise_detail::RegressionParams rp = regression_params(opt);
     // Cross filtering: each half is fitted with weights from the other half's noise.
     Plane f0 = denoise_detail::regress(c[0], c[1], var, F, rp, opt.threads, nbs.planes[0]);
     Plane f1 = denoise_detail::regress(c[1], c[0], var, F, rp, opt.threads, nbs.planes[1]);
@@ -255,19 +284,8 @@ Expected<DenoiseOutput> denoise_temporal(const PreparedDenoiseFrame& current, co
     }
     Plane F0 = f0, F1 = f1;  // remodulated
     for (size_t i = 0; i < n * 3; ++i) F0.v[i] *= div.v[i], F1.v[i] *= div.v[i];
-    if (opt.wide_candidate) {  // the same taps dilated, chosen per pixel by the cross-validated error
-        denoise_detail::RegressionParams rpw = rp;
-        rpw.stride = std::max(1, opt.wide_stride);
-        if (opt.wide_radius >= 0) rpw.r = opt.wide_radius;
-        Plane W0 = denoise_detail::regress(c[0], c[1], var, F, rpw, opt.threads);
-        Plane W1 = denoise_detail::regress(c[1], c[0], var, F, rpw, opt.threads);
-        for (size_t i = 0; i < n * 3; ++i) W0.v[i] *= div.v[i], W1.v[i] *= div.v[i];
-        denoise_detail::choose_candidate(in.color, w, h, F0, F1, W0, W1, opt.blend_radius, opt.threads);
-    }
     const std::vector<float> t =
-        opt.blend ? denoise_detail::blend_weights(in.color, opt.blend_by_spp ? in.spp : std::vector<float>{}, w, h, F0, F1, opt.blend_radius,
-                                  opt.raw_error_radius < 0 ? opt.blend_radius : opt.raw_error_radius, opt.threads)
-                  : std::vector<float>(n, 1.0f);
+        opt.blend ? blend_weights(in.color, w, h, F0, F1, opt.blend_radius, opt.threads) : std::vector<float>(n, 1.0f);
     DenoiseOutput out;
     out.width = w;
     out.height = h;

@@ -30,12 +30,10 @@ struct DenoiseInput {
     std::vector<float> albedo[2];  // first-hit albedo halves (3/pixel; 0 = background)
     std::vector<float> normal[2];  // first-hit normal halves (3/pixel, unnormalised means are fine)
     std::vector<float> depth;      // camera-space depth (1/pixel, 0 = background)
-    std::vector<float> spp;        // camera samples per pixel (1/pixel, adaptive frames); empty = uniform
 };
 
 struct DenoiseOptions {
     int radius = 4;            // regression window: (2r+1)^2 pixels (measured: 3-4 best on bench-still)
-    int stride = 1;            // its taps every stride pixels (measured: 1, docs/decisions/denoiser.md "Sixth round")
     int patch = 1;             // NL-means patch: (2f+1)^2 pixels
     float k = 0.45f;           // NL-means bandwidth on colour (relative to the noise)
     int feature_radius = 3;    // feature prefilter window
@@ -55,21 +53,8 @@ struct DenoiseOptions {
     bool position_feature = false;  // also regress on the screen position (x, y) (measured: off)
     bool second_pass = false;  // filter both halves again with weights from the first pass's mean (measured: off)
     float second_k = 1.0f;     // its NL-means bandwidth
-    // A second, wider fit (the same (2r+1)^2 taps every wide_stride pixels), taken per pixel where its
-    // error cross-validated between the halves (over the blend's box) is lower.
-    float fit_spp_power = 0.0f;  // with spp: candidates weighted by (n_q / n_p)^power (0 = off), capped
-    float fit_spp_cap = 1e30f;
-    bool wide_candidate = false;
-    int wide_stride = 2;
-    int wide_radius = -1;  // its window radius; < 0 = radius
     bool blend = true;         // blend with the noisy beauty by the errors estimated from the halves
     int blend_radius = 3;      // box of that estimate: (2s+1)^2
-    // With a per-pixel sample count (DenoiseInput::spp), the noisy value's error is the box's mean
-    // per-SAMPLE variance divided by the pixel's own count, so a pixel with many samples among few-sample
-    // neighbours keeps its own value (docs/decisions/denoiser.md "Sixth round": 1 % less error, off).
-    // raw_error_radius is that variance's box, (2s+1)^2; < 0 = blend_radius.
-    bool blend_by_spp = false;
-    int raw_error_radius = -1;
     int threads = 0;           // 0 = all
     // Temporal filtering (denoise_temporal): candidates per neighbour frame, (2t+1)^2 around the
     // motion-reprojected position. Measured on bench-still (docs/decisions/denoiser.md): 1 meets the

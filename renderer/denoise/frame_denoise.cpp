@@ -67,8 +67,6 @@ Expected<DenoiseInput> denoise_input_of(const FrameImage& img, const std::string
         return fail(SourceLoc{source},
                     "missing channel 'Z' (the denoiser needs a frame rendered with render.denoise = true or --denoise)");
     in.depth = z->data;
-    if (const OutputChannel* spp = img.find("spp"); spp && spp->data.size() == in.depth.size())
-        in.spp = spp->data;  // adaptive frames: the blend weighs each pixel's own sample count
     return in;
 }
 

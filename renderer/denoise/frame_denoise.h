@@ -3,8 +3,7 @@
 //
 // Reads R,G,B (or noisy.R/G/B when present: a frame denoised before is denoised again from its
 // noisy beauty), half0.R/G/B, half1.R/G/B, half0.albedo.R/G/B, half1.albedo.R/G/B, half0.N.x/y/z,
-// half1.N.x/y/z and Z, and spp when present (adaptive frames: the blend weighs each pixel's own
-// sample count, denoise.h DenoiseOptions::blend_by_spp). Afterwards R,G,B hold the denoised beauty and noisy.R/G/B the noisy one;
+// half1.N.x/y/z and Z. Afterwards R,G,B hold the denoised beauty and noisy.R/G/B the noisy one;
 // every other channel (A, the features, the half-buffers) is kept as it was. The temporal pass
 // also reads the motion channels forward.u/v and backward.u/v (docs/aovs.md: pixels per frame, +v up).
 #pragma once

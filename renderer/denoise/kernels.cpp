@@ -140,15 +140,14 @@ void patch_terms(const Plane& guide, const Plane& var, int ay, int by, int dx, i
 // offsets in a fixed order. The patch distance is computed once per (pixel, offset) and box-summed
 // over the patch, with patch positions clamped into the image.
 template <class Visit>
-void for_weights(const Plane& guide, const Plane& var, int r, int f, float k, int y0, int y1, Visit&& visit,
-                 int stride = 1) {
+void for_weights(const Plane& guide, const Plane& var, int r, int f, float k, int y0, int y1, Visit&& visit) {
     const int W = guide.w, H = guide.h, C = guide.c;
     const int ew = W + 2 * f, eh = (y1 - y0) + 2 * f;
     std::vector<float> T(static_cast<size_t>(ew) * eh), S(static_cast<size_t>(W) * eh), tmp(static_cast<size_t>(W) * C);
     const float k2 = k * k, inv_n = 1.0f / static_cast<float>((2 * f + 1) * (2 * f + 1) * C);
-    for (int dy = -r * stride; dy <= r * stride; dy += stride) {
+    for (int dy = -r; dy <= r; ++dy) {
         if (y1 + dy <= 0 || y0 + dy >= H) continue;  // no neighbour of this row offset is inside
-        for (int dx = -r * stride; dx <= r * stride; dx += stride) {
+        for (int dx = -r; dx <= r; ++dx) {
             for (int ey = 0; ey < eh; ++ey) {  // distance term of each (clamped) patch position
                 const int ay = clampi(y0 - f + ey, 0, H - 1), by = clampi(y0 - f + ey + dy, 0, H - 1);
                 patch_terms(guide, var, ay, by, dx, f, k2, tmp, &T[static_cast<size_t>(ey) * ew]);
@@ -219,7 +218,7 @@ struct FitAccum {
 void feature_scales(const Plane& F, const int* ch, int D, int x, int y, int r, FitAccum& a) {
     const float* fp = F.at(x, y);
     for (int qy = std::max(0, y - r); qy <= std::min(F.h - 1, y + r); ++qy)
-        for (int qx = std::max(0, x - r); qx <= std::min(F.w - 1, x + r); ++qx) {  // (a dilated window's hull)
+        for (int qx = std::max(0, x - r); qx <= std::min(F.w - 1, x + r); ++qx) {
             const float* fq = F.at(qx, qy);
             for (int j = 0; j < D; ++j) a.scale[j] = std::max(a.scale[j], std::fabs(fq[ch[j]] - fp[ch[j]]));
         }
@@ -321,17 +320,10 @@ Plane regress(const Plane& y, const Plane& guide, const Plane& var, const Plane&
         std::vector<FitAccum> acc(static_cast<size_t>(y1 - y0) * y.w);
         for (int yy = y0; yy < y1; ++yy)
             for (int x = 0; x < y.w; ++x)
-                feature_scales(F, s.ch, s.D, x, yy, p.r * p.stride, acc[static_cast<size_t>(yy - y0) * y.w + x]);
-        for_weights(
-            guide, var, p.r, p.f, p.k, y0, y1,
-            [&](int x, int yy, int qx, int qy, float w) {
-                if (p.spp) {
-                    const float np = (*p.spp)[static_cast<size_t>(yy) * y.w + x], nq = (*p.spp)[static_cast<size_t>(qy) * y.w + qx];
-                    w *= std::min(p.spp_cap, std::pow(std::max(nq, 1.0f) / std::max(np, 1.0f), p.spp_power));
-                }
-                add_candidate(acc[static_cast<size_t>(yy - y0) * y.w + x], s, F.at(x, yy), F.at(qx, qy), y.at(qx, qy), w);
-            },
-            p.stride);
+                feature_scales(F, s.ch, s.D, x, yy, p.r, acc[static_cast<size_t>(yy - y0) * y.w + x]);
+        for_weights(guide, var, p.r, p.f, p.k, y0, y1, [&](int x, int yy, int qx, int qy, float w) {
+            add_candidate(acc[static_cast<size_t>(yy - y0) * y.w + x], s, F.at(x, yy), F.at(qx, qy), y.at(qx, qy), w);
+        });
         std::vector<NeighbourTerms> caches;  // pair terms of the block's rows and their patch margin
         const float k2 = p.k * p.k;
         for (const NeighbourPlanes& nb : neighbours)

@@ -51,11 +51,6 @@ struct RegressionParams {
     float sigma_normal = 0.25f, sigma_depth = 0.05f, sigma_albedo = 0.1f;
     bool feature_weights = true;
     int temporal_r = 1;  // window around the reprojected position in each neighbour frame: (2t+1)^2
-    int stride = 1;      // window taps every stride pixels: (2r+1)^2 taps covering (2 r stride + 1)^2
-    // Samples per pixel (1/pixel) or null: candidate q's weight is then scaled by (n_q / n_p)^spp_power,
-    // capped at spp_cap (each sample, not each pixel, counts alike).
-    const std::vector<float>* spp = nullptr;
-    float spp_power = 1.0f, spp_cap = 1e30f;
 };
 
 // A neighbour frame's candidates for regress (temporal filtering): its data and guide planes,

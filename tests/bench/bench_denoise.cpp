@@ -16,8 +16,7 @@
 //   bench_denoise REF.exr FRAME.exr... [--temporal] [--temporal-radius T] [--zero-motion] [--radius R] [--patch F] [--k K] [--albedo-feature]
 //                 [--position] [--second-pass] [--second-k K] [--no-regression] [--no-demod]
 //                 [--no-feature-weights] [--no-blend] [--no-demod-raw] [--albedo-eps E] [--interior-eps E]
-//                 [--spp-blend] [--raw-error-radius S] [--fit-spp P] [--fit-spp-cap C] [--wide] [--wide-stride S]
-//                 [--wide-radius R] [--stride S] [--dump PREFIX] [--by-spp] [--threads N] ...
+//                 [--dump PREFIX] [--by-spp] [--threads N] ...
 // --by-spp (adaptive frames) bins each region's error by the spp AOV (bench_denoise_spp.h).
 #include <chrono>
 #include <cmath>
@@ -221,15 +220,6 @@ BenchArgs parse_args(int argc, char** argv) {
         else if (a == "--no-feature-weights") opt.feature_weights = false;
         else if (a == "--no-blend") opt.blend = false;
         else if (a == "--blend-radius") opt.blend_radius = std::stoi(next());
-        else if (a == "--no-spp-blend") opt.blend_by_spp = false;
-        else if (a == "--spp-blend") opt.blend_by_spp = true;
-        else if (a == "--wide") opt.wide_candidate = true;
-        else if (a == "--stride") opt.stride = std::stoi(next());
-        else if (a == "--fit-spp") opt.fit_spp_power = std::stof(next());
-        else if (a == "--fit-spp-cap") opt.fit_spp_cap = std::stof(next());
-        else if (a == "--wide-radius") opt.wide_radius = std::stoi(next());
-        else if (a == "--wide-stride") opt.wide_stride = std::stoi(next());
-        else if (a == "--raw-error-radius") opt.raw_error_radius = std::stoi(next());
         else if (a == "--sn") opt.sigma_normal = std::stof(next());
         else if (a == "--sz") opt.sigma_depth = std::stof(next());
         else if (a == "--sa") opt.sigma_albedo = std::stof(next());
