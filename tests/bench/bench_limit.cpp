@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <map>
 #include <limits>
 #include <string>
 #include <vector>
@@ -244,6 +245,37 @@ using TraceFn = void (*)(RTCScene, const std::vector<RecordedRay>&, bool, Result
 
 }  // namespace
 
+// The recorded rays the replay answers differently, by the mesh the replay hits (its nearest hit):
+// md3render's visibility filter passes through alpha-tested texels, which the replay (no textures)
+// cannot, so those differences should all sit on alpha-tested meshes.
+void report_differences(const Scene& s, const Recording& rec, const std::vector<RecordedRay>& prim, const Results& rp,
+                        const std::vector<RecordedRay>& shadow, const Results& rs) {
+    // The top scene's geometry ids in attach order: dynamic and small static meshes, then the instance.
+    std::vector<int> mesh_of_geom;
+    for (size_t m = 0; m < rec.meshes.size(); ++m)
+        if (rec.meshes[m].dynamic || rec.meshes[m].tris <= md3r::EmbreeAccel::kInlineStaticMaxTriangles)
+            mesh_of_geom.push_back(static_cast<int>(m));
+    std::map<int, std::pair<size_t, size_t>> by_mesh;  // mesh (-1: instanced static) -> closest-hit, shadow
+    auto nearest_mesh = [&](const RecordedRay& r) {
+        RTCRayHit rh{};
+        to_rtc(r, rh.ray);
+        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        RTCIntersectContext c;
+        rtcInitIntersectContext(&c);
+        rtcIntersect1(s.top, &c, &rh);
+        return rh.hit.geomID < mesh_of_geom.size() ? mesh_of_geom[rh.hit.geomID] : -1;
+    };
+    for (size_t i = 0; i < prim.size(); ++i)
+        if (rp[i] != (prim[i].kind == md3r::kRecIntersectHit)) ++by_mesh[nearest_mesh(prim[i])].first;
+    for (size_t i = 0; i < shadow.size(); ++i)
+        if (rs[i] != (shadow[i].kind == md3r::kRecOccludedBlocked)) ++by_mesh[nearest_mesh(shadow[i])].second;
+    for (const auto& [m, n] : by_mesh)
+        std::printf("differs from the recording: %zu closest-hit, %zu shadow rays on %s\n", n.first, n.second,
+                    m < 0 ? "an instanced static mesh"
+                    : (rec.meshes[static_cast<size_t>(m)].flags & md3r::kRecAlphaTested) ? ("mesh " + std::to_string(m) + " (alpha-tested)").c_str()
+                                                                                          : ("mesh " + std::to_string(m)).c_str());
+}
+
 int main(int argc, char** argv) {
     if (argc < 2) {
         std::fprintf(stderr, "usage: bench_limit RECORDING [--frame N] [--reps R] [--cull]\n");
@@ -278,7 +310,7 @@ int main(int argc, char** argv) {
         {"rtcIntersect1M / rtcOccluded1M", &trace1M<false>},
     };
     std::printf("| variant | Mrays/s | closest-hit Mrays/s | shadow Mrays/s | results as recorded |\n|---|---:|---:|---:|---:|\n");
-    Results rp(prim.size()), rs(shadow.size());
+    Results rp(prim.size()), rs(shadow.size()), first_rp, first_rs;
     for (const Variant& v : variants) {
         std::vector<double> tp, ts;
         for (int k = 0; k < reps; ++k) {
@@ -299,6 +331,11 @@ int main(int argc, char** argv) {
         std::printf("| %s | %.2f | %.2f | %.2f | %.4f |\n", v.name, rec.rays.size() / median(tt) * 1e-6, prim.size() / median(tp) * 1e-6,
                     shadow.size() / median(ts) * 1e-6, rec.rays.empty() ? 1.0 : double(same) / rec.rays.size());
         std::fflush(stdout);
+        if (&v == &variants[0]) {
+            first_rp = rp;
+            first_rs = rs;
+        }
     }
+    report_differences(s, rec, prim, first_rp, shadow, first_rs);
     return 0;
 }
