@@ -14,8 +14,8 @@
 // than one object) the halves can agree by chance too, as when the few samples that hit a
 // silhouette split evenly between them; there the test also takes the error the mix of objects
 // would have with independent samples (coverage_error), and the larger of the two must pass.
-// Decisions are taken between passes from the
-// pixels' own sums, so a frame is bit-identical for any thread count and tile size.
+// Decisions are taken between passes from the pixels' own sums, so a frame is bit-identical for
+// any thread count and tile size.
 #pragma once
 
 #include <cstdint>
