@@ -147,7 +147,7 @@ TEST(Mis, DeltaSunIsLitInEveryMode) {
 
 // `runs` renders (16x16 px, 16 spp, direct light only) of the red channel at `light_samples`, each
 // with its own seed (from seed_base).
-std::vector<std::vector<float>> direct_light_runs(TestScene& ts, int light_samples, int runs, int seed_base) {
+static std::vector<std::vector<float>> direct_light_runs(TestScene& ts, int light_samples, int runs, int seed_base) {
     std::vector<std::vector<float>> out;
     for (int k = 0; k < runs; ++k) {
         RenderSettings s = box_settings(16, 16, 16);
