@@ -40,12 +40,14 @@ inline constexpr uint8_t kChildOrders[24][4] = {
 
 }  // namespace zsobol_detail
 
+// Bits of a pixel's block: log2 of its samples (the cap `spp`), rounded up.
+inline int zsobol_sample_bits(int spp) { return zsobol_detail::ceil_log2(static_cast<uint32_t>(spp < 1 ? 1 : spp)); }
+
 // Log2 of the tile side for a frame of `spp` samples per pixel (the cap): 6 (64x64 pixels) unless
 // the samples need the bits.
 inline int zsobol_tile_level(int spp) {
     constexpr int kSplitBits = 3;  // light samples per camera sample, at most 8
-    const int sample_bits = zsobol_detail::ceil_log2(static_cast<uint32_t>(spp < 1 ? 1 : spp));
-    const int level = (32 - kSplitBits - sample_bits) / 2;
+    const int level = (32 - kSplitBits - zsobol_sample_bits(spp)) / 2;
     return level < 0 ? 0 : (level > 6 ? 6 : level);
 }
 
@@ -64,8 +66,7 @@ inline ZSobolPixel zsobol_pixel(uint64_t seed, int frame, int x, int y, int spp)
         const uint32_t pick = sobol_detail::hash32(tile_key, node) % 24u;
         order = (order << 2) | zsobol_detail::kChildOrders[pick][child];
     }
-    const int sample_bits = zsobol_detail::ceil_log2(static_cast<uint32_t>(spp < 1 ? 1 : spp));
-    return {tile_key, order << sample_bits};
+    return {tile_key, order << zsobol_sample_bits(spp)};
 }
 
 }  // namespace md3r

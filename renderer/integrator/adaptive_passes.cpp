@@ -45,7 +45,7 @@ void AdaptivePasses::add(int x, int y, int s, const vec3& weighted, float weight
 // cannot help.
 vec3 AdaptivePasses::coverage_error(const Sums& p) {
     const float rest_weight = p.whole_weight - p.first_weight;
-    if (!(p.first_weight > 0.0f) || !(rest_weight > 0.0f) || p.count < 1) return vec3(0.0f);
+    if (!(p.first_weight > 0.0f) || !(rest_weight > 0.0f)) return vec3(0.0f);  // one object (and count >= 1)
     const float a = p.first_weight / p.whole_weight;
     const vec3 between = glm::abs(p.first / p.first_weight - (p.whole - p.first) / rest_weight);
     return between * std::sqrt(a * (1.0f - a) / static_cast<float>(p.count));

@@ -33,19 +33,22 @@ int LightSelector::share_of_budget(int i, int budget, float total, const vec3& p
     return std::clamp(static_cast<int>(std::lround(static_cast<float>(budget) * share)), 1, budget);
 }
 
+bool LightSelector::whole_budget_each(int budget) const {
+    return budget <= 1 || lights_->size() <= 1 || !sample_all();
+}
+
 int LightSelector::samples_of(int i, int budget, const vec3& p, const vec3& n) const {
-    if (budget <= 1 || lights_->size() <= 1 || !sample_all()) return std::max(budget, 1);
+    if (whole_budget_each(budget)) return std::max(budget, 1);
     const float total = total_importance(p, n);
-    if (!(total > 0.0f)) return budget;
-    return share_of_budget(i, budget, total, p, n);
+    return total > 0.0f ? share_of_budget(i, budget, total, p, n) : budget;
 }
 
 void LightSelector::samples_of_all(int budget, const vec3& p, const vec3& n, int* out) const {
     const int count = static_cast<int>(lights_->size());
-    const bool whole = budget <= 1 || count <= 1 || !sample_all();
+    const bool whole = whole_budget_each(budget);
     const float total = whole ? 0.0f : total_importance(p, n);
     for (int i = 0; i < count; ++i)
-        out[i] = whole ? std::max(budget, 1) : !(total > 0.0f) ? budget : share_of_budget(i, budget, total, p, n);
+        out[i] = whole ? std::max(budget, 1) : total > 0.0f ? share_of_budget(i, budget, total, p, n) : budget;
 }
 
 int LightSelector::pick(float u, const vec3& p, const vec3& n, float& prob) const {

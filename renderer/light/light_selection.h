@@ -46,6 +46,8 @@ private:
     // Sum of the lights' importances at (p, n); 0 when selection is uniform there.
     float total_importance(const vec3& p, const vec3& n) const;
     float importance(int i, const vec3& p, const vec3& n) const;
+    // True when every light takes the whole budget (one light, a budget of 1, or picking among many).
+    bool whole_budget_each(int budget) const;
     // samples_of's count for light i, given the lights' total importance at (p, n) (> 0).
     int share_of_budget(int i, int budget, float total, const vec3& p, const vec3& n) const;
 };

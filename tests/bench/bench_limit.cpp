@@ -269,11 +269,14 @@ void report_differences(const Scene& s, const Recording& rec, const std::vector<
         if (rp[i] != (prim[i].kind == md3r::kRecIntersectHit)) ++by_mesh[nearest_mesh(prim[i])].first;
     for (size_t i = 0; i < shadow.size(); ++i)
         if (rs[i] != (shadow[i].kind == md3r::kRecOccludedBlocked)) ++by_mesh[nearest_mesh(shadow[i])].second;
-    for (const auto& [m, n] : by_mesh)
-        std::printf("differs from the recording: %zu closest-hit, %zu shadow rays on %s\n", n.first, n.second,
-                    m < 0 ? "an instanced static mesh"
-                    : (rec.meshes[static_cast<size_t>(m)].flags & md3r::kRecAlphaTested) ? ("mesh " + std::to_string(m) + " (alpha-tested)").c_str()
-                                                                                          : ("mesh " + std::to_string(m)).c_str());
+    for (const auto& [m, n] : by_mesh) {
+        std::string mesh = "an instanced static mesh";
+        if (m >= 0) {
+            mesh = "mesh " + std::to_string(m);
+            if (rec.meshes[static_cast<size_t>(m)].flags & md3r::kRecAlphaTested) mesh += " (alpha-tested)";
+        }
+        std::printf("differs from the recording: %zu closest-hit, %zu shadow rays on %s\n", n.first, n.second, mesh.c_str());
+    }
 }
 
 int main(int argc, char** argv) {
