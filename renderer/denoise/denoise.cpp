@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "renderer/denoise/kernels.h"
+#include "renderer/denoise/multiscale.h"
 
 namespace md3r {
 
@@ -229,11 +230,44 @@ Expected<NeighbourSet> neighbour_set(const PreparedDenoiseFrame& cur, const std:
     return set;
 }
 
+// Whether a frame of this size gets a coarser scale (the coarse frame keeps at least 4x4 pixels).
+bool has_coarse_scale(int w, int h, const DenoiseOptions& opt) { return opt.scales > 1 && w >= 8 && h >= 8; }
+
+DenoiseOptions coarse_options(const DenoiseOptions& opt) {
+    DenoiseOptions o = opt;
+    o.scales = opt.scales - 1;
+    return o;
+}
+
+// The neighbours of the coarse scale: their coarse frames, and the offsets' 2x2 block means halved
+// (each offset clamped first as neighbour_set clamps it, so the means stay finite).
+Expected<std::vector<TemporalNeighbour>> coarse_neighbours(const PreparedDenoiseFrame& cur,
+                                                           const std::vector<TemporalNeighbour>& nbs,
+                                                           const std::string& source) {
+    const int w = cur.width, h = cur.height;
+    const float limit = 2.0f * static_cast<float>(std::max(w, h));
+    std::vector<TemporalNeighbour> out;
+    for (size_t j = 0; j < nbs.size(); ++j) {
+        if (!nbs[j].frame->coarse)
+            return fail(SourceLoc{source}, "denoise: neighbour " + std::to_string(j + 1) +
+                                               " was prepared with fewer scales than the current frame");
+        std::vector<float> clamped(nbs[j].offset.size());
+        for (size_t i = 0; i < clamped.size(); ++i) clamped[i] = 0.5f * std::clamp(nbs[j].offset[i], -limit, limit);
+        out.push_back({nbs[j].frame->coarse.get(), denoise_detail::block_means(clamped, w, h, 2)});
+    }
+    return out;
+}
+
 }  // namespace
 
 Expected<PreparedDenoiseFrame> prepare_denoise(DenoiseInput in, const DenoiseOptions& opt, const std::string& source) {
     if (auto r = check_input(in, source); !r) return fail(r.error());
     const int w = in.width, h = in.height;
+    std::shared_ptr<const PreparedDenoiseFrame> coarse;
+    if (has_coarse_scale(w, h, opt)) {
+        MD3R_TRY(PreparedDenoiseFrame c, prepare_denoise(denoise_detail::coarse_input(in), coarse_options(opt), source));
+        coarse = std::make_shared<const PreparedDenoiseFrame>(std::move(c));
+    }
     const size_t n = static_cast<size_t>(w) * h;
     auto p = std::make_shared<denoise_detail::PreparedInputs>();
     Plane albedo;
@@ -250,6 +284,7 @@ Expected<PreparedDenoiseFrame> prepare_denoise(DenoiseInput in, const DenoiseOpt
     out.width = w;
     out.height = h;
     out.inputs = std::move(p);
+    out.coarse = std::move(coarse);
     return out;
 }
 
@@ -258,8 +293,11 @@ Expected<DenoiseOutput> denoise(const DenoiseInput& in, const DenoiseOptions& op
     return denoise_temporal(prepared, {}, opt, source);
 }
 
-Expected<DenoiseOutput> denoise_temporal(const PreparedDenoiseFrame& current, const std::vector<TemporalNeighbour>& neighbours,
-                                const DenoiseOptions& opt, const std::string& source) {
+namespace {
+
+// One scale of denoise_temporal: the frame at its own resolution.
+Expected<DenoiseOutput> denoise_one_scale(const PreparedDenoiseFrame& current, const std::vector<TemporalNeighbour>& neighbours,
+                                          const DenoiseOptions& opt, const std::string& source) {
     if (!current.inputs) return fail(SourceLoc{source}, "denoise: the current frame was not prepared");
     MD3R_TRY(const NeighbourSet nbs, neighbour_set(current, neighbours, source));
     const denoise_detail::PreparedInputs& in = *current.inputs;
@@ -301,6 +339,18 @@ Expected<DenoiseOutput> denoise_temporal(const PreparedDenoiseFrame& current, co
         }
     }
     return out;
+}
+
+}  // namespace
+
+Expected<DenoiseOutput> denoise_temporal(const PreparedDenoiseFrame& current, const std::vector<TemporalNeighbour>& neighbours,
+                                const DenoiseOptions& opt, const std::string& source) {
+    MD3R_TRY(DenoiseOutput fine, denoise_one_scale(current, neighbours, opt, source));
+    if (!current.coarse) return fine;
+    MD3R_TRY(const std::vector<TemporalNeighbour> coarse_nbs, coarse_neighbours(current, neighbours, source));
+    MD3R_TRY(const DenoiseOutput coarse, denoise_temporal(*current.coarse, coarse_nbs, opt, source));
+    denoise_detail::replace_low_frequencies(fine.color, fine.width, fine.height, coarse.color);
+    return fine;
 }
 
 }  // namespace md3r

@@ -1,7 +1,9 @@
 // renderer/denoise/denoise.h — the feature-guided Monte Carlo denoiser on plain float buffers: the
 // inputs (two half-buffers of beauty and features), the options and the one entry point.
 //
-// Method (docs/denoiser.md, docs/decisions/denoiser.md): colour is demodulated by the albedo
+// Method (docs/denoiser.md, docs/decisions/denoiser.md): at each of up to three scales (the frame,
+// then its 2x2 and 4x4 block means; the coarser result supplies the finer one's low frequencies),
+// colour is demodulated by the albedo
 // (prefiltered near background, the raw mean inside surfaces); each half of the beauty is filtered
 // by a per-pixel weighted first-order regression of
 // colour on the features (normal and depth; optionally albedo, screen position) over a square
@@ -35,7 +37,7 @@ struct DenoiseInput {
 struct DenoiseOptions {
     int radius = 4;            // regression window: (2r+1)^2 pixels (measured: 3-4 best on bench-still)
     int patch = 1;             // NL-means patch: (2f+1)^2 pixels
-    float k = 0.45f;           // NL-means bandwidth on colour (relative to the noise)
+    float k = 0.6f;            // NL-means bandwidth on colour (relative to the noise; 0.45 before the scales)
     int feature_radius = 3;    // feature prefilter window
     float feature_k = 0.6f;    // feature prefilter bandwidth
     float albedo_eps = 0.01f;  // demodulation: colour / (albedo + eps), near background
@@ -55,6 +57,11 @@ struct DenoiseOptions {
     float second_k = 1.0f;     // its NL-means bandwidth
     bool blend = true;         // blend with the noisy beauty by the errors estimated from the halves
     int blend_radius = 3;      // box of that estimate: (2s+1)^2
+    // Scales: 2 also denoises the frame at half resolution and takes the result's low frequencies
+    // from there (renderer/denoise/multiscale.h); 3 recurses once more (quarter resolution). Measured
+    // (docs/decisions/denoiser.md "Eighth round"): 3 lowers the adaptive recipe's error 14 % on
+    // bench-still, 3 % on the turntable; never raised it. denoise_temporal uses one scale.
+    int scales = 3;
     int threads = 0;           // 0 = all
     // Temporal filtering (denoise_temporal): candidates per neighbour frame, (2t+1)^2 around the
     // motion-reprojected position. Measured on bench-still (docs/decisions/denoiser.md): 1 meets the
@@ -86,9 +93,11 @@ struct PreparedInputs;
 struct PreparedDenoiseFrame {
     int width = 0, height = 0;
     std::shared_ptr<const denoise_detail::PreparedInputs> inputs;
+    std::shared_ptr<const PreparedDenoiseFrame> coarse;  // the next scale (2x2 block means); null at the last
 };
 
-// Checks `in` (as denoise does) and prepares it; the options' feature prefilter and demodulation apply.
+// Checks `in` (as denoise does) and prepares it at each of opt.scales scales; the options' feature
+// prefilter and demodulation apply.
 Expected<PreparedDenoiseFrame> prepare_denoise(DenoiseInput in, const DenoiseOptions& opt = {},
                                         const std::string& source = "denoise");
 
@@ -103,8 +112,10 @@ struct TemporalNeighbour {
 // Denoises `current` with candidates from the neighbours too (the regression window takes
 // (2 temporal_radius + 1)^2 pixels of each around the reprojected position; their weights come from
 // the patch distance to the current frame's guide half and the feature kernel against their
-// features, so occluded or disoccluded candidates get ~0 weight). With no neighbours the result is
-// bit-identical to denoise(). Fails on a neighbour of another size or a non-finite offset.
+// features, so occluded or disoccluded candidates get ~0 weight), at every scale the frames were
+// prepared with (a coarse scale's offsets are the 2x2 means of the finer one's, halved). With no
+// neighbours the result is bit-identical to denoise(). Fails on a neighbour of another size or with
+// fewer scales, or a non-finite offset.
 Expected<DenoiseOutput> denoise_temporal(const PreparedDenoiseFrame& current, const std::vector<TemporalNeighbour>& neighbours,
                                 const DenoiseOptions& opt = {}, const std::string& source = "denoise");
 

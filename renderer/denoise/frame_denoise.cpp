@@ -1,6 +1,7 @@
 // renderer/denoise/frame_denoise.cpp — FrameImage channels ↔ denoiser buffers.
 #include "renderer/denoise/frame_denoise.h"
 
+#include <algorithm>
 #include <chrono>
 #include <utility>
 
@@ -102,7 +103,7 @@ Expected<void> denoise_frame(FrameImage& img, const DenoiseOptions& opt, const s
     if (!in) return fail(in.error());
     auto out = denoise(*in, opt, source);
     if (!out) return fail(out.error());
-    store_denoised(img, *out, kMethod, t0);
+    store_denoised(img, *out, std::string(kMethod) + ", " + std::to_string(std::max(1, opt.scales)) + " scale(s)", t0);
     return {};
 }
 

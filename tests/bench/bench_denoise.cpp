@@ -16,7 +16,7 @@
 //   bench_denoise REF.exr FRAME.exr... [--temporal] [--temporal-radius T] [--zero-motion] [--radius R] [--patch F] [--k K] [--albedo-feature]
 //                 [--position] [--second-pass] [--second-k K] [--no-regression] [--no-demod]
 //                 [--no-feature-weights] [--no-blend] [--no-demod-raw] [--albedo-eps E] [--interior-eps E]
-//                 [--dump PREFIX] [--by-spp] [--threads N] ...
+//                 [--dump PREFIX] [--by-spp] [--scales S] [--threads N] ...
 // --by-spp (adaptive frames) bins each region's error by the spp AOV (bench_denoise_spp.h).
 #include <chrono>
 #include <cmath>
@@ -224,6 +224,7 @@ BenchArgs parse_args(int argc, char** argv) {
         else if (a == "--sz") opt.sigma_depth = std::stof(next());
         else if (a == "--sa") opt.sigma_albedo = std::stof(next());
         else if (a == "--threads") opt.threads = std::stoi(next());
+        else if (a == "--scales") opt.scales = std::stoi(next());
         else if (a == "--temporal") temporal = true;
         else if (a == "--temporal-radius") opt.temporal_radius = std::stoi(next());
         else if (a == "--zero-motion") g_zero_motion = true;

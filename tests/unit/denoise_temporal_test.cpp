@@ -60,7 +60,15 @@ Frame make(int w, int h, const Fn& colour, float sigma, unsigned seed, const Fn&
     return f;
 }
 
-PreparedDenoiseFrame prepared(const Frame& f, const DenoiseOptions& o = {}) {
+// The temporal candidates at one scale (the mechanism these tests check, on images too small for
+// coarse scales to matter); the last test runs the default three.
+DenoiseOptions one_scale() {
+    DenoiseOptions o;
+    o.scales = 1;
+    return o;
+}
+
+PreparedDenoiseFrame prepared(const Frame& f, const DenoiseOptions& o = one_scale()) {
     auto p = prepare_denoise(f.in, o);
     EXPECT_TRUE(p.ok());
     return p.ok() ? std::move(*p) : PreparedDenoiseFrame{};
@@ -80,13 +88,13 @@ struct Triple {
     PreparedDenoiseFrame p[3];
 };
 
-Triple triple(const std::function<Frame(int t)>& at) {
+Triple triple(const std::function<Frame(int t)>& at, const DenoiseOptions& o = one_scale()) {
     Triple s;
-    for (int t = 0; t < 3; ++t) s.f[t] = at(t - 1), s.p[t] = prepared(s.f[t]);
+    for (int t = 0; t < 3; ++t) s.f[t] = at(t - 1), s.p[t] = prepared(s.f[t], o);
     return s;
 }
 
-std::vector<float> temporal(const Triple& s, float motion, const DenoiseOptions& o = {}) {
+std::vector<float> temporal(const Triple& s, float motion, const DenoiseOptions& o = one_scale()) {
     std::vector<TemporalNeighbour> nbs = {{&s.p[0], uniform_offset(s.f[1], -motion)},
                                           {&s.p[2], uniform_offset(s.f[1], motion)}};
     auto out = denoise_temporal(s.p[1], nbs, o);
@@ -94,7 +102,7 @@ std::vector<float> temporal(const Triple& s, float motion, const DenoiseOptions&
     return out.ok() ? out->color : std::vector<float>{};
 }
 
-std::vector<float> spatial(const Frame& f, const DenoiseOptions& o = {}) {
+std::vector<float> spatial(const Frame& f, const DenoiseOptions& o = one_scale()) {
     auto out = denoise(f.in, o);
     EXPECT_TRUE(out.ok());
     return out.ok() ? out->color : std::vector<float>{};
@@ -105,7 +113,7 @@ std::vector<float> spatial(const Frame& f, const DenoiseOptions& o = {}) {
 TEST(DenoiseTemporal, StaticSequenceCutsTheNoiseFurtherThanSpatial) {
     const Triple s = triple([](int t) { return make(64, 48, [](int, int) { return 0.5f; }, 0.1f, 11 + t); });
     const double raw = rmse(s.f[1].in.color[0], s.f[1].truth, 64) / std::sqrt(2.0);
-    DenoiseOptions wide;
+    DenoiseOptions wide = one_scale();
     wide.temporal_radius = 2;
     const double sp = rmse(spatial(s.f[1]), s.f[1].truth, 64), tp = rmse(temporal(s, 0.0f), s.f[1].truth, 64),
                  tp2 = rmse(temporal(s, 0.0f, wide), s.f[1].truth, 64);
@@ -117,9 +125,22 @@ TEST(DenoiseTemporal, StaticSequenceCutsTheNoiseFurtherThanSpatial) {
     EXPECT_LT(tp2, sp / 1.12) << "spatial " << sp << " temporal, 5x5 " << tp2;
 }
 
+TEST(DenoiseTemporal, AtThreeScalesAStaticSequenceStillGainsOnSpatial) {
+    const DenoiseOptions three;  // the default: coarse scales take their neighbours' coarse frames
+    const Triple s = triple([](int t) { return make(96, 64, [](int, int) { return 0.5f; }, 0.1f, 31 + t); }, three);
+    const double sp = rmse(spatial(s.f[1], three), s.f[1].truth, 96), tp = rmse(temporal(s, 0.0f, three), s.f[1].truth, 96);
+    const double sp1 = rmse(spatial(s.f[1]), s.f[1].truth, 96);
+    std::cout << "static flat field, 3 scales: spatial " << sp << " temporal " << tp << " (" << sp / tp
+              << "x); spatial at one scale " << sp1 << "\n";
+    // Measured: three scales 0.75x one scale's spatial error, and temporal 1.04x less than spatial
+    // (one scale: 1.07x); demand 1.02x.
+    EXPECT_LT(sp, sp1);
+    EXPECT_LT(tp, sp / 1.02);
+}
+
 TEST(DenoiseTemporal, WithoutNeighboursItIsTheSpatialDenoiser) {
     const Frame f = make(40, 30, [](int x, int) { return x < 20 ? 0.2f : 0.7f; }, 0.1f, 3);
-    const PreparedDenoiseFrame p = prepared(f);
+    const PreparedDenoiseFrame p = prepared(f, DenoiseOptions{});  // three scales, as denoise's default
     auto a = denoise_temporal(p, {});
     auto b = denoise(f.in);
     ASSERT_TRUE(a.ok() && b.ok());
@@ -180,7 +201,7 @@ TEST(DenoiseTemporal, OccludedCandidatesAreRejectedByTheFeatures) {
 }
 
 TEST(DenoiseTemporal, BitIdenticalForAnyThreadCount) {
-    const Triple s = triple(moving_edge);
+    const Triple s = triple(moving_edge, DenoiseOptions{});  // three scales
     std::vector<float> first;
     for (int threads : {1, 2, 4}) {
         DenoiseOptions o;
@@ -213,6 +234,11 @@ TEST(DenoiseTemporal, BadNeighboursAreLocatedErrors) {
     auto nan = denoise_temporal(pa, {{&pa, off}}, {}, "shot.0002.exr");
     ASSERT_FALSE(nan.ok());
     EXPECT_NE(nan.error().str().find("not finite"), std::string::npos) << nan.error().str();
+    const Frame c = make(16, 12, [](int, int) { return 0.3f; }, 0.1f, 3);
+    const PreparedDenoiseFrame three = prepared(c, DenoiseOptions{});
+    auto fewer = denoise_temporal(three, {{&pa, uniform_offset(a, 0.0f)}}, {}, "shot.0002.exr");
+    ASSERT_FALSE(fewer.ok());
+    EXPECT_NE(fewer.error().str().find("fewer scales"), std::string::npos) << fewer.error().str();
     auto huge = denoise_temporal(pa, {{&pa, uniform_offset(a, 1e30f, -1e30f)}});
     ASSERT_TRUE(huge.ok());  // no candidate inside: the spatial result
     EXPECT_TRUE(all_finite(huge->color));
