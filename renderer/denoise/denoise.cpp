@@ -1,5 +1,6 @@
 // renderer/denoise/denoise.cpp — input checks and the denoiser's pipeline: feature prefilter,
-// demodulation, cross-filtered first-order regression of the two halves, remodulation.
+// demodulation, cross-filtered first-order regression of the two halves, remodulation, at each scale
+// (the coarse scales' inputs and their combination: multiscale.cpp).
 #include "renderer/denoise/denoise.h"
 
 #include <algorithm>

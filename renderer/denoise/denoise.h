@@ -89,7 +89,7 @@ struct PreparedInputs;
 
 // A frame's filter inputs (prefiltered features, demodulated halves, their variance, the halves and
 // beauty for the blend), computed once and shared by every output that uses the frame: its own and
-// its neighbours' in a temporal pass. About 30 floats per pixel.
+// its neighbours' in a temporal pass. About 30 floats per pixel, and 31 % more for the coarse scales.
 struct PreparedDenoiseFrame {
     int width = 0, height = 0;
     std::shared_ptr<const denoise_detail::PreparedInputs> inputs;
