@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <utility>
 
@@ -23,6 +24,7 @@ struct denoise_detail::PreparedInputs {
     Plane var;                     // their per-half variance
     std::vector<float> color[2];   // the raw colour halves (error blend)
     std::vector<float> beauty;     // the noisy beauty (may be empty: mean of the halves)
+    std::vector<uint8_t> background_edge;  // per pixel: a surface whose 3x3 shows background (raw fit)
 };
 
 namespace {
@@ -279,6 +281,11 @@ Expected<PreparedDenoiseFrame> prepare_denoise(DenoiseInput in, const DenoiseOpt
         for (size_t i = 0; i < n * 3; ++i) p->c[k].v[i] /= p->div.v[i];
     }
     p->var = denoise_detail::half_variance(p->c[0], p->c[1], opt.threads);
+    if (opt.raw_fit_at_background) {
+        p->background_edge.resize(n);
+        for (size_t i = 0; i < n; ++i)  // a surface (some sample hit) with background in its 3x3
+            p->background_edge[i] = in.depth[i] > 0.0f && in.depth[i] < 1e9f && coverage_class(in.depth, w, h, i) == 0;
+    }
     for (int k = 0; k < 2; ++k) p->color[k] = std::move(in.color[k]);
     p->beauty = std::move(in.beauty);
     PreparedDenoiseFrame out;
@@ -295,6 +302,25 @@ Expected<DenoiseOutput> denoise(const DenoiseInput& in, const DenoiseOptions& op
 }
 
 namespace {
+
+// Where a surface pixel's 3x3 shows background, the albedo there is diluted by the coverage, and
+// colour over it (demodulation) varies with the coverage far more than the colour itself: the
+// horizon, the sky beside a silhouette. There the fits of the raw colour halves (same weights and features, no
+// demodulation; the frame's own candidates only) replace the remodulated ones. Only those pixels
+// are fitted. Measured (docs/decisions/denoiser.md "Eighth round"): bench-still's
+// background edges 0.00427 → 0.00343, below their raw error, the frame 3 % less.
+void take_raw_fit_at_background(const denoise_detail::PreparedInputs& in, const Plane& F,
+                                denoise_detail::RegressionParams rp, int threads, Plane& F0, Plane& F1) {
+    const int w = F.w, h = F.h;
+    const Plane r0 = plane_of(in.color[0], w, h, 3), r1 = plane_of(in.color[1], w, h, 3);
+    const Plane var = denoise_detail::half_variance(r0, r1, threads);
+    rp.wanted = &in.background_edge;
+    const Plane g0 = denoise_detail::regress(r0, r1, var, F, rp, threads);
+    const Plane g1 = denoise_detail::regress(r1, r0, var, F, rp, threads);
+    for (size_t i = 0, n = static_cast<size_t>(w) * h; i < n; ++i)
+        if (in.background_edge[i])
+            for (int c = 0; c < 3; ++c) F0.v[i * 3 + c] = g0.v[i * 3 + c], F1.v[i * 3 + c] = g1.v[i * 3 + c];
+}
 
 // One scale of denoise_temporal: the frame at its own resolution.
 Expected<DenoiseOutput> denoise_one_scale(const PreparedDenoiseFrame& current, const std::vector<TemporalNeighbour>& neighbours,
@@ -323,6 +349,7 @@ Expected<DenoiseOutput> denoise_one_scale(const PreparedDenoiseFrame& current, c
     }
     Plane F0 = f0, F1 = f1;  // remodulated
     for (size_t i = 0; i < n * 3; ++i) F0.v[i] *= div.v[i], F1.v[i] *= div.v[i];
+    if (!in.background_edge.empty()) take_raw_fit_at_background(in, F, rp, opt.threads, F0, F1);
     const std::vector<float> t =
         opt.blend ? blend_weights(in.color, w, h, F0, F1, opt.blend_radius, opt.threads) : std::vector<float>(n, 1.0f);
     DenoiseOutput out;

@@ -3,6 +3,7 @@
 // weighted first-order regression. Internal to renderer/denoise.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <vector>
 
@@ -51,6 +52,7 @@ struct RegressionParams {
     float sigma_normal = 0.25f, sigma_depth = 0.05f, sigma_albedo = 0.1f;
     bool feature_weights = true;
     int temporal_r = 1;  // window around the reprojected position in each neighbour frame: (2t+1)^2
+    const std::vector<uint8_t>* wanted = nullptr;  // per pixel, nonzero: fit it (others come out 0); null: all
 };
 
 // A neighbour frame's candidates for regress (temporal filtering): its data and guide planes,

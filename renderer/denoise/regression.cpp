@@ -171,11 +171,13 @@ ChannelPlanes channels_of(const Plane& p) {
 // four), each group's values together so that one pointer reaches them: per value v (the fit's
 // sums in PixelFit's order, then the range lo[3], hi[3], then the regressors' inverse ranges) four
 // lanes, at group * stride + 4 v + lane.
+// The storage is the caller's (a worker thread's, reused from block to block: fresh large
+// allocations would cost a page fault per 4 KB every block).
 struct BlockSums {
     int wp = 0, stride = 0, lo_at = 0, hi_at = 0, scale_at = 0;
-    std::vector<float> v;
-    BlockSums(int w, int rows, const FitSetup& s)
-        : wp((w + 3) / 4 * 4), lo_at(s.terms), hi_at(s.terms + 3), scale_at(s.terms + 6) {
+    std::vector<float>& v;
+    BlockSums(std::vector<float>& storage, int w, int rows, const FitSetup& s)
+        : wp((w + 3) / 4 * 4), lo_at(s.terms), hi_at(s.terms + 3), scale_at(s.terms + 6), v(storage) {
         stride = 4 * (scale_at + s.D);
         v.assign(static_cast<size_t>(wp / 4) * rows * stride, 0.0f);
         for (size_t g = 0; g < v.size(); g += stride)
@@ -187,10 +189,13 @@ struct BlockSums {
     const float* at(int row, int x) const { return const_cast<BlockSums*>(this)->at(row, x); }
 };
 
-// 1 / (largest |F_q - F_p| over the window) per regressor, 0 for a constant one, for rows [y0, y1).
-void block_scales(BlockSums& bs, const Plane& F, const FitSetup& s, int y0, int y1, int r) {
+// 1 / (largest |F_q - F_p| over the window) per regressor, 0 for a constant one, for rows [y0, y1)
+// (the wanted pixels only, when a mask is given).
+void block_scales(BlockSums& bs, const Plane& F, const FitSetup& s, int y0, int y1, int r,
+                  const std::vector<uint8_t>* wanted) {
     for (int y = y0; y < y1; ++y)
         for (int x = 0; x < F.w; ++x) {
+            if (wanted && !(*wanted)[static_cast<size_t>(y) * F.w + x]) continue;  // never solved
             const float* fp = F.at(x, y);
             float range[kMaxFeatures] = {};
             for (int qy = std::max(0, y - r); qy <= std::min(F.h - 1, y + r); ++qy)
@@ -320,8 +325,11 @@ struct BlockDistances {
     std::vector<float> values;
 };
 
-BlockDistances block_distances(const Plane& guide, const Plane& var, const RegressionParams& p, int y0, int y1) {
-    BlockDistances bd;
+// Fills bd (a worker thread's, reused from block to block).
+void block_distances(BlockDistances& bd, const Plane& guide, const Plane& var, const RegressionParams& p, int y0, int y1) {
+    bd.rows.clear();
+    bd.start.clear();
+    bd.values.clear();
     const int window = (2 * p.r + 1) * (2 * p.r + 1);
     bd.rows.reserve(static_cast<size_t>(window) * (y1 - y0));
     bd.values.reserve(static_cast<size_t>(window) * (y1 - y0) * guide.w);
@@ -331,23 +339,33 @@ BlockDistances block_distances(const Plane& guide, const Plane& var, const Regre
         bd.values.insert(bd.values.end(), row.dist + row.x0, row.dist + row.x1);
     });
     for (size_t j = 0; j < bd.rows.size(); ++j) bd.rows[j].dist = bd.values.data() + bd.start[j] - bd.rows[j].x0;
-    return bd;
+}
+
+// Whether some pixel of columns [x0, x1) and rows [y0, y1) is wanted (mask of w per row).
+bool any_wanted(const std::vector<uint8_t>& wanted, int w, int x0, int x1, int y0, int y1) {
+    for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x)
+            if (wanted[static_cast<size_t>(y) * w + x]) return true;
+    return false;
 }
 
 // All candidates of the block's pixels, column chunk by column chunk (the chunk's sums stay in the
 // L1 cache); within a chunk the rows in for_weight_rows' order, so every pixel takes its candidates
 // in window order.
+// With a wanted-pixel mask, chunks holding no wanted pixel are skipped.
 void add_block(BlockSums& bs, const FitSetup& s, const ChannelPlanes& F, const ChannelPlanes& Y,
-               const BlockDistances& bd, int y0) {
+               const BlockDistances& bd, int y0, int y1, const std::vector<uint8_t>* wanted) {
     constexpr int kChunk = 32;  // pixels: 4 rows x 32 x 36 values x 4 bytes = 18 KB
     constexpr int kDefaultUnknowns = 5;  // 1 + normal (3) + depth: the default regressors
-    for (int c0 = 0; c0 < F.w; c0 += kChunk)
+    for (int c0 = 0; c0 < F.w; c0 += kChunk) {
+        if (wanted && !any_wanted(*wanted, F.w, c0, std::min(F.w, c0 + kChunk), y0, y1)) continue;
         for (const WeightRow& row : bd.rows) {
             const int xa = std::max(row.x0, c0), xb = std::min(row.x1, c0 + kChunk);
             if (xa >= xb) continue;
             if (s.n == kDefaultUnknowns) add_row<kDefaultUnknowns>(bs, s, F, Y, row, y0, xa, xb);
             else add_row<kMaxDim>(bs, s, F, Y, row, y0, xa, xb);
         }
+    }
 }
 
 // Pixel (row, x)'s fit from the block's sums, ready for neighbour candidates and the solve.
@@ -368,15 +386,20 @@ Plane regress(const Plane& y, const Plane& guide, const Plane& var, const Plane&
     const FitSetup s = fit_setup(F, p);
     const ChannelPlanes Fc = channels_of(F), Yc = channels_of(y);
     parallel_blocks(y.h, threads, [&](int y0, int y1) {
-        BlockSums bs(y.w, y1 - y0, s);
-        block_scales(bs, F, s, y0, y1, p.r);
-        add_block(bs, s, Fc, Yc, block_distances(guide, var, p, y0, y1), y0);
+        if (p.wanted && !any_wanted(*p.wanted, y.w, 0, y.w, y0, y1)) return;
+        thread_local std::vector<float> sums;
+        thread_local BlockDistances distances;
+        BlockSums bs(sums, y.w, y1 - y0, s);
+        block_scales(bs, F, s, y0, y1, p.r, p.wanted);
+        block_distances(distances, guide, var, p, y0, y1);
+        add_block(bs, s, Fc, Yc, distances, y0, y1, p.wanted);
         std::vector<NeighbourTerms> caches;  // pair terms of the block's rows and their patch margin
         const float k2 = p.k * p.k;
         for (const NeighbourPlanes& nb : neighbours)
             caches.emplace_back(guide, var, nb, std::max(0, y0 - p.f), std::min(y.h, y1 + p.f), p.temporal_r, k2);
         for (int yy = y0; yy < y1; ++yy)
             for (int x = 0; x < y.w; ++x) {
+                if (p.wanted && !(*p.wanted)[static_cast<size_t>(yy) * y.w + x]) continue;
                 PixelFit a = pixel_fit(bs, s, yy - y0, x);
                 for (size_t j = 0; j < neighbours.size(); ++j)
                     add_neighbour_candidates(a, s, guide, var, F, neighbours[j], caches[j], p, x, yy);

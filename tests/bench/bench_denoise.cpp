@@ -225,6 +225,7 @@ BenchArgs parse_args(int argc, char** argv) {
         else if (a == "--sa") opt.sigma_albedo = std::stof(next());
         else if (a == "--threads") opt.threads = std::stoi(next());
         else if (a == "--scales") opt.scales = std::stoi(next());
+        else if (a == "--no-raw-fit-at-background") opt.raw_fit_at_background = false;
         else if (a == "--temporal") temporal = true;
         else if (a == "--temporal-radius") opt.temporal_radius = std::stoi(next());
         else if (a == "--zero-motion") g_zero_motion = true;

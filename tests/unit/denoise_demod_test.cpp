@@ -1,7 +1,8 @@
 // The denoiser's demodulation inside surfaces (renderer/denoise/denoise.cpp divisor_of): a texture
 // with a near-black channel (the small interior eps keeps its demodulated values from following the
 // texture), texture noise shared by the colour and albedo halves (the raw albedo costs nothing), and
-// a half-covered row next to background, where the prefiltered albedo and the larger eps stay.
+// a half-covered row next to background, where the prefiltered albedo and the larger eps stay, and a
+// horizon whose coverage ramps along the row, where the undemodulated fit is taken.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -151,6 +152,47 @@ TEST(DenoiseDemod, AHalfCoveredRowNextToBackgroundKeepsItsError) {
     const double raw = row10(raw_of(f.in)), a = row10(now->color), b = row10(before->color);
     std::cout << "[ measured ] half-covered row: RMSE raw " << raw << " denoised " << a << " (before " << b << ")\n";
     EXPECT_LT(a, 1.03 * b);
+    EXPECT_LT(a, raw);
+}
+
+TEST(DenoiseDemod, AHorizonWhoseCoverageRampsAlongTheRowIsFittedUndemodulated) {
+    // bench-still's horizon: background above (depth 1e10, albedo 0, colour 1), ground below (albedo
+    // 0.5, colour 0.45), and between them one row whose coverage ramps from 5 % to 95 % along it, so
+    // its albedo (0.5 x coverage) and colour (a mix of ground and sky) differ pixel by pixel. Colour
+    // over that albedo varies 19-fold along the row; the colour itself only from 0.97 to 0.48. The
+    // row's pixels see background in their 3x3, so the colour's own fit replaces the demodulated one.
+    // Measured 0.66x the demodulated fit's error there (0.0128 against 0.0193; raw 0.0223).
+    const int w = 64, h = 40;
+    Frame f = make(w, h, [](int, int) { return Rgb{0.5f, 0.5f, 0.5f}; }, 0.0f, 0.0f, 17);
+    std::mt19937 rng(23);
+    std::normal_distribution<float> noise(0.0f, 0.03f);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const size_t i = static_cast<size_t>(y) * w + x;
+            const float cov = y < 10 ? 0.0f : (y == 10 ? 0.05f + 0.9f * static_cast<float>(x) / (w - 1) : 1.0f);
+            const float truth = cov * 0.45f + (1.0f - cov) * 1.0f;
+            if (y < 10) f.in.depth[i] = 1e10f;
+            for (int c = 0; c < 3; ++c) {
+                f.truth[i * 3 + c] = truth;
+                for (int k = 0; k < 2; ++k) {
+                    f.in.albedo[k][i * 3 + c] = 0.5f * cov;
+                    f.in.color[k][i * 3 + c] = y < 10 ? 1.0f : truth + noise(rng);
+                }
+            }
+        }
+    DenoiseOptions demodulated;
+    demodulated.raw_fit_at_background = false;
+    auto now = denoise(f.in);
+    auto before = denoise(f.in, demodulated);
+    ASSERT_TRUE(now && before);
+    auto row10 = [&](const std::vector<float>& v) {
+        const std::vector<float> a(v.begin() + 10 * w * 3, v.begin() + 11 * w * 3),
+            t(f.truth.begin() + 10 * w * 3, f.truth.begin() + 11 * w * 3);
+        return rmse(a, t, w);
+    };
+    const double raw = row10(raw_of(f.in)), a = row10(now->color), b = row10(before->color);
+    std::cout << "[ measured ] horizon row: RMSE raw " << raw << " denoised " << a << " (demodulated " << b << ")\n";
+    EXPECT_LT(a, 0.8 * b);
     EXPECT_LT(a, raw);
 }
 
