@@ -1,7 +1,7 @@
 // renderer/denoise/regression.cpp — regress (kernels.h): the per-pixel weighted first-order fit. A
-// row block's normal equations are summed across pixels in term-major float planes, one window
-// offset and one row at a time, four pixels at a time in SSE2 lanes (x86-64's baseline); a temporal neighbour's
-// candidates are added per pixel, and each pixel's system is solved by Cholesky in double.
+// row block's normal equations are summed in float, four horizontally adjacent pixels at a time in
+// SSE2 lanes (x86-64's baseline), column chunk by column chunk over every window offset; a temporal
+// neighbour's candidates are added per pixel, and each pixel's system is solved by Cholesky in double.
 #include <algorithm>
 #include <array>
 #include <cmath>
