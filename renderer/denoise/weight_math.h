@@ -17,7 +17,7 @@ constexpr float kMaxWeightExponent = 9.2f;
 // exp(-x) for x in [0, 10] to ~1e-4 relative: 2^(-x log2 e) as an exponent-bit shift times a
 // degree-4 polynomial of the fraction (the NL-means weights need no more; std::exp is ~5x slower).
 // floor(t) is taken as the truncation minus one where that is above t (t <= 0): the same value as
-// std::floor, in operations a loop over pixels vectorises (regression.cpp).
+// std::floor, by the operations regression.cpp's exp_neg4 performs in SSE2 lanes.
 inline float exp_neg(float x) {
     const float t = -x * 1.44269504f;
     const int truncated = static_cast<int>(t);

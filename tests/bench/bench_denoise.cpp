@@ -16,7 +16,7 @@
 //   bench_denoise REF.exr FRAME.exr... [--temporal] [--temporal-radius T] [--zero-motion] [--radius R] [--patch F] [--k K] [--albedo-feature]
 //                 [--position] [--second-pass] [--second-k K] [--no-regression] [--no-demod]
 //                 [--no-feature-weights] [--no-blend] [--no-demod-raw] [--albedo-eps E] [--interior-eps E]
-//                 [--dump PREFIX] [--by-spp] [--scales S] [--threads N] ...
+//                 [--dump PREFIX] [--by-spp] [--scales S] [--no-raw-fit-at-background] [--threads N] ...
 // --by-spp (adaptive frames) bins each region's error by the spp AOV (bench_denoise_spp.h).
 #include <chrono>
 #include <cmath>
