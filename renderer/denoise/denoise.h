@@ -63,12 +63,13 @@ struct DenoiseOptions {
     // Scales: 2 also denoises the frame at half resolution and takes the result's low frequencies
     // from there (renderer/denoise/multiscale.h); 3 recurses once more (quarter resolution). Measured
     // (docs/decisions/denoiser.md "Eighth round"): 3 lowers the adaptive recipe's error 14 % on
-    // bench-still, 3 % on the turntable; never raised it. denoise_temporal uses one scale.
+    // bench-still, 3 % on the turntable; never raised it. The temporal pass runs every scale.
     int scales = 3;
     int threads = 0;           // 0 = all
     // Temporal filtering (denoise_temporal): candidates per neighbour frame, (2t+1)^2 around the
     // motion-reprojected position. Measured on bench-still (docs/decisions/denoiser.md): 1 meets the
-    // flicker target within the cost target; 2 flickers 13 % less for 1.4x the cost of 1.
+    // flicker target within the cost target; 2 flickers 4 % less (13 % before the scales) for 1.4x
+    // the cost of 1.
     int temporal_radius = 1;
     int temporal_frames = 1;
 };
