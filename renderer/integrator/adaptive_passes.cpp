@@ -59,10 +59,26 @@ bool AdaptivePasses::passes_test(const Sums& p) const {
     return std::max(d.r + d.g + d.b, c.r + c.g + c.b) / scale < threshold_;
 }
 
+bool AdaptivePasses::at_coverage_edge(int x, int y) const {
+    const Sums& p = sums_[index(x, y)];
+    if (p.first_weight < p.whole_weight) return true;  // its own samples saw more than one object
+    for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+            const int nx = x + dx, ny = y + dy;
+            if (nx >= 0 && ny >= 0 && nx < width_ && ny < height_ && sums_[index(nx, ny)].first_object != p.first_object)
+                return true;
+        }
+    return false;
+}
+
 void AdaptivePasses::end_pass(size_t k) {
     if (!on_ || last_pass(k)) return;
     std::vector<uint8_t> failed(active_.size(), 0);
-    for (size_t i = 0; i < sums_.size(); ++i) failed[i] = active_[i] && !passes_test(sums_[i]);
+    for (int y = 0; y < height_; ++y)
+        for (int x = 0; x < width_; ++x) {
+            const size_t i = index(x, y);
+            failed[i] = active_[i] && ((k == 0 && at_coverage_edge(x, y)) || !passes_test(sums_[i]));
+        }
     for (int y = 0; y < height_; ++y)
         for (int x = 0; x < width_; ++x) {
             uint8_t& a = active_[index(x, y)];

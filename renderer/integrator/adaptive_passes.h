@@ -13,7 +13,11 @@
 // chance beside noisy neighbours keeps sampling. At a coverage edge (the pixel's samples saw more
 // than one object) the halves can agree by chance too, as when the few samples that hit a
 // silhouette split evenly between them; there the test also takes the error the mix of objects
-// would have with independent samples (coverage_error), and the larger of the two must pass.
+// would have with independent samples (coverage_error), and the larger of the two must pass. And a
+// pixel at a coverage edge — its samples saw more than one object, or a neighbour's first sample saw
+// another object than its own — fails the first checkpoint's test whatever its error: a sliver of
+// an object (the horizon's last few percent of ground) can be missed by every one of the first
+// min_spp samples, whose halves then agree exactly; the neighbours show the edge is there.
 // Decisions are taken between passes from the pixels' own sums, so a frame is bit-identical for
 // any thread count and tile size.
 #pragma once
@@ -60,6 +64,7 @@ private:
     };
     size_t index(int x, int y) const { return static_cast<size_t>(y) * static_cast<size_t>(width_) + x; }
     static vec3 coverage_error(const Sums& p);
+    bool at_coverage_edge(int x, int y) const;
     bool passes_test(const Sums& p) const;
 
     bool on_;

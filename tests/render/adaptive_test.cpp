@@ -151,6 +151,36 @@ TEST(AdaptiveSampling, ACoverageEdgeWhoseHalvesAgreeByChanceKeepsSampling) {
     }
 }
 
+// A horizon: rows 0-2 see only sky (1.0, object 0: the sliver of ground in row 2 was missed by all
+// of its first 8 samples), rows 3-4 only ground (0.5, object 1). Every pixel's halves agree exactly,
+// so the error test passes them all. Rows 2 and 3 are at a coverage edge (a neighbour's first
+// sample saw the other object): they fail the first checkpoint, and keep their neighbours (rows
+// 1-4) sampling; row 0 stops. At the next checkpoint they stop. With one object everywhere all
+// stop at the first.
+TEST(AdaptiveSampling, ACoverageEdgeSkipsTheFirstCheckpointEvenWhenItsSamplesAgree) {
+    for (const bool two_objects : {true, false}) {
+        AdaptivePasses ap(rule_settings(), 5, 5);
+        auto add_pass = [&](int begin, int end) {
+            for (int y = 0; y < 5; ++y)
+                for (int x = 0; x < 5; ++x)
+                    for (int s = begin; s < end; ++s) {
+                        if (!ap.active(x, y)) continue;
+                        const bool ground = y >= 3;
+                        ap.add(x, y, s, vec3(ground ? 0.5f : 1.0f), 1.0f, ground && two_objects ? 1.0f : 0.0f);
+                    }
+        };
+        add_pass(0, 8);
+        ap.end_pass(0);
+        for (int y = 0; y < 5; ++y)
+            for (int x = 0; x < 5; ++x)
+                EXPECT_EQ(ap.active(x, y), two_objects && y >= 1) << two_objects << " " << x << "," << y;
+        add_pass(8, 16);
+        ap.end_pass(1);
+        for (int y = 0; y < 5; ++y)
+            for (int x = 0; x < 5; ++x) EXPECT_FALSE(ap.active(x, y)) << two_objects << " " << x << "," << y;
+    }
+}
+
 TEST(AdaptiveSampling, TheTestComparesTheFirstHalfWithTheWholeNotEvenWithOdd) {
     // Samples alternating between two values (what an even/odd split of a stratified sequence sees
     // across a pixel's footprint) have the same mean in both halves of the run: converged. A run whose
