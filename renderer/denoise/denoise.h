@@ -36,8 +36,8 @@ struct DenoiseInput {
 
 struct DenoiseOptions {
     int radius = 4;            // regression window: (2r+1)^2 pixels (measured: 3-4 best on bench-still)
-    int patch = 1;             // NL-means patch: (2f+1)^2 pixels
-    float k = 0.6f;            // NL-means bandwidth on colour (relative to the noise; 0.45 before the scales)
+    int patch = 2;             // NL-means patch: (2f+1)^2 pixels (1 before the ninth round)
+    float k = 0.8f;            // NL-means bandwidth on colour (relative to the noise; 0.45 with one scale, 0.6 with a 3x3 patch)
     int feature_radius = 3;    // feature prefilter window
     float feature_k = 0.6f;    // feature prefilter bandwidth
     float albedo_eps = 0.01f;  // demodulation: colour / (albedo + eps), near background
