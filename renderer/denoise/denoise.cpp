@@ -147,7 +147,10 @@ Plane divisor_of(const Plane& albedo, const DenoiseInput& in, const DenoiseOptio
 // filtered (F_k) is compared with the other, independent half (C_1-k), whose noise adds its own
 // variance: E[(F_0 - C_1)^2] ~ MSE(F_0) + var(C_1). So over a (2s+1)^2 box, MSE(filtered) ~
 // mean((F_0 - C_1)^2 + (F_1 - C_0)^2) / 2 - mean((C_0 - C_1)^2) / 2, and MSE(noisy mean) ~
-// mean((C_0 - C_1)^2) / 4. The blend weights each by the other's error (inverse-error weighting),
+// mean((C_0 - C_1)^2) / 4. The output is the mean of F_0 and F_1, whose noise comes from different
+// halves, so its error is about half of one filtered half's: the blend takes MSE(filtered) / 2
+// (docs/decisions/denoiser.md "Ninth round": 1.3-2.1 % less error on adaptive frames, uniform ones
+// within ±0.6 %). The blend weights each by the other's error (inverse-error weighting),
 // so where the filter blurs detail that is not noise (emission, features the AOVs lack) the noisy
 // value comes back. Returns t per pixel: output = t * filtered + (1 - t) * noisy.
 std::vector<float> blend_weights(const std::vector<float> (&color)[2], int w, int h, const Plane& F0, const Plane& F1,
@@ -173,7 +176,7 @@ std::vector<float> blend_weights(const std::vector<float> (&color)[2], int w, in
                     a += ed[static_cast<size_t>(qy) * w + qx];
                     b += er[static_cast<size_t>(qy) * w + qx];
                 }
-            const double mse_f = std::max(0.0, (a - 0.5 * b) / n), mse_r = 0.25 * b / n;
+            const double mse_f = 0.5 * std::max(0.0, (a - 0.5 * b) / n), mse_r = 0.25 * b / n;
             t[static_cast<size_t>(y) * w + x] = mse_f + mse_r > 0.0 ? static_cast<float>(mse_r / (mse_f + mse_r)) : 1.0f;
         }
     });
