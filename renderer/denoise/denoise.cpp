@@ -149,7 +149,7 @@ Plane divisor_of(const Plane& albedo, const DenoiseInput& in, const DenoiseOptio
 // mean((F_0 - C_1)^2 + (F_1 - C_0)^2) / 2 - mean((C_0 - C_1)^2) / 2, and MSE(noisy mean) ~
 // mean((C_0 - C_1)^2) / 4. The output is the mean of F_0 and F_1, whose noise comes from different
 // halves, so its error is about half of one filtered half's: the blend takes MSE(filtered) / 2
-// (docs/decisions/denoiser.md "Ninth round": 1.3-2.1 % less error on adaptive frames, uniform ones
+// (docs/decisions/denoiser.md "Ninth round": 0.7-2.1 % less error on adaptive frames, uniform ones
 // within ±0.6 %). The blend weights each by the other's error (inverse-error weighting),
 // so where the filter blurs detail that is not noise (emission, features the AOVs lack) the noisy
 // value comes back. Returns t per pixel: output = t * filtered + (1 - t) * noisy.

@@ -74,10 +74,27 @@ TEST(Denoise, FlatFieldNoiseFallsByFactor) {
     const double raw = rmse(raw_of(s.in), s.truth, 64), den = rmse(out->color, s.truth, 64);
     // Raw: 0.1 / sqrt(2) = 0.071. A 9x9 window of equal weights averages 81 pixels (up to 9x less
     // noise; fewer at the borders, where the window is cut, and the error blend gives some noise
-    // back); measured 5.0x, demand 4x.
+    // back; the coarse scales average wider); measured 11.1x, demand 4x.
     std::cout << "[ measured ] flat field RMSE raw " << raw << " denoised " << den << " (" << raw / den << "x)\n";
     EXPECT_NEAR(raw, 0.0707, 0.005);
     EXPECT_LT(den, raw / 4.0) << "raw " << raw << " denoised " << den;
+}
+
+// Where the filter is unbiased (a flat field) the error blend should hand back little noise. Its
+// estimate of the filtered error is a small difference of two noisy box sums, so some comes back
+// anyway. The output averages the two filtered halves, whose noise is independent, so its error is
+// half of one filtered half's, which is what the blend weighs against the noisy value's
+// (denoise.cpp, blend_weights). Weighing one half's error instead: measured 2.22x the unblended
+// output's error, against 1.55x now; demand at most 1.8x.
+TEST(Denoise, OnAFlatFieldTheBlendGivesBackLittleNoise) {
+    const Synthetic s = make(64, 48, constant(1.0f), constant(0.5f), 0.1f);
+    DenoiseOptions no_blend;
+    no_blend.blend = false;
+    auto blended = denoise(s.in), filtered = denoise(s.in, no_blend);
+    ASSERT_TRUE(blended && filtered);
+    const double b = rmse(blended->color, s.truth, 64), f = rmse(filtered->color, s.truth, 64);
+    std::cout << "[ measured ] flat field RMSE blended " << b << " filtered only " << f << " (" << b / f << "x)\n";
+    EXPECT_LT(b, 1.8 * f) << "blended " << b << " filtered only " << f;
 }
 
 TEST(Denoise, StepEdgeSurvives) {
