@@ -31,7 +31,7 @@ void Film::add(int x, int y, const FilmSample& s, vec2 offset, float weight, int
         h.weight += weight;
         if (!s.catcher) h.rgb += weight * L;  // as the beauty: a catcher sample adds weight only
         if (s.hit) {
-            h.albedo += weight * s.albedo;
+            h.albedo += weight * s.denoise_albedo;
             h.normal += weight * s.normal;
         }
     }

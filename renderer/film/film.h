@@ -14,7 +14,7 @@
 // With half-buffers on (the denoiser's input, renderer/denoise) append_half_channels adds
 // half0.R/G/B, half1.R/G/B (float), half0.albedo.R/G/B, half1.albedo.R/G/B, half0.N.x/y/z,
 // half1.N.x/y/z (half): the same weighted means over the camera samples of even (half0) and odd
-// (half1) sample index only.
+// (half1) sample index only; the halves' albedo is FilmSample::denoise_albedo.
 #pragma once
 
 #include <vector>
@@ -35,7 +35,11 @@ struct FilmSample {
     vec3 radiance{0.0f};
     float alpha = 0.0f;      // coverage of a non-background primary hit (0..1)
     bool hit = false;        // primary hit (AOVs valid)
-    vec3 albedo{0.0f};
+    vec3 albedo{0.0f};           // the first hit's base colour (the albedo AOV)
+    // What the first hit reflects toward the camera of white light from everywhere: the BSDF's
+    // directional albedo, diffuse and specular lobes (= albedo for a Lambertian). The half-buffers'
+    // albedo, which the denoiser divides the colour by (docs/denoiser.md, step 2).
+    vec3 denoise_albedo{0.0f};
     vec3 normal{0.0f};
     float depth = 0.0f;
     float ids[3] = {0.0f, 0.0f, 0.0f};  // already id + 1
