@@ -494,7 +494,7 @@ FilmSample trace_camera_sample(const TraceContext& ctx, const CameraRay& cr, con
         const vec3 wo = frame.to_local(wo_world);
         const Bsdf bsdf(base_rgb, mat.specular, mat.roughness);
         const Bsdf::Outgoing bo = bsdf.outgoing(wo);  // wo's terms, shared by the vertex's light and BSDF samples
-        if (depth == 0) out.denoise_albedo = bsdf.albedo_at(std::max(wo.z, 0.0f));
+        if (depth == 0) out.denoise_albedo = bsdf.albedo_at(bo);
         st.L += st.beta * estimate_direct(ctx, selector, sh, frame, bsdf, bo, depth, rng, time, rays, st);
         if (!continue_path(ctx, sh, frame, bsdf, bo, depth, rng, st, ray)) break;
     }

@@ -63,10 +63,7 @@ Bsdf::Lobes Bsdf::lobes(const Energy& eo) const {
     return l;
 }
 
-vec3 Bsdf::albedo_at(float mu) const {
-    const Energy e = energy(mu);
-    return vec3(e.single + ms_albedo_ * e.ms) + diffuse_ * e.diffuse;
-}
+vec3 Bsdf::albedo_at(float mu) const { return albedo_of(energy(mu)); }
 
 vec3 Bsdf::eval(const vec3& wo, const vec3& wi) const { return eval(outgoing(wo), wi); }
 

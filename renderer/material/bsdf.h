@@ -65,6 +65,8 @@ public:
     LobeValues eval_lobes(const Outgoing& o, const vec3& wi) const;
     float pdf(const Outgoing& o, const vec3& wi) const;
     BsdfSample sample(const Outgoing& o, const vec3& u) const;
+    // albedo_at(wo.z) from wo's terms already looked up (below the surface: the diffuse albedo).
+    vec3 albedo_at(const Outgoing& o) const { return albedo_of(o.eo); }
 
     float alpha() const { return alpha_; }
     vec3 albedo() const { return diffuse_; }
@@ -79,6 +81,7 @@ private:
     bool specular_on() const { return f90_ > 0.0f; }
     float fresnel(float c) const;
     Energy energy(float mu) const;
+    vec3 albedo_of(const Energy& e) const { return vec3(e.single + ms_albedo_ * e.ms) + diffuse_ * e.diffuse; }
     Lobes lobes(const Energy& eo) const;
     // eval / pdf with the wo-dependent terms already looked up (both directions above the surface).
     vec3 eval(const Energy& eo, const vec3& wo, const vec3& wi) const;
