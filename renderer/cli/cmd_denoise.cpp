@@ -22,6 +22,7 @@ struct DenoiseArgs {
     std::string in, out, preview, frames;
     int threads = 0;
     int temporal_radius = 0;  // 0: the denoiser's default (DenoiseOptions::temporal_radius)
+    int temporal_frames = 0;  // 0: the denoiser's default (DenoiseOptions::temporal_frames)
     float exposure = 0.0f;
     bool temporal = false;
 };
@@ -41,6 +42,7 @@ int run_sequence(const DenoiseArgs& a) {
     job.exposure = a.exposure;
     job.opt.threads = a.threads;
     if (a.temporal_radius > 0) job.opt.temporal_radius = a.temporal_radius;
+    if (a.temporal_frames > 0) job.opt.temporal_frames = a.temporal_frames;
     auto frames = requested_frames(a.frames, a.in);
     if (!frames) { std::cerr << "md3render denoise: " << frames.error().str() << "\n"; return kExitUsage; }
     job.frames = std::move(*frames);
@@ -48,10 +50,11 @@ int run_sequence(const DenoiseArgs& a) {
 }
 
 int run_denoise(const DenoiseArgs& a) {
-    if (a.temporal_radius > 0 && !a.temporal) {
-        std::cerr << "md3render denoise: --temporal-radius needs --temporal\n";
-        return kExitUsage;
-    }
+    for (const auto& [given, name] : {std::pair{a.temporal_radius, "--temporal-radius"}, std::pair{a.temporal_frames, "--temporal-frames"}})
+        if (given > 0 && !a.temporal) {
+            std::cerr << "md3render denoise: " << name << " needs --temporal\n";
+            return kExitUsage;
+        }
     if (pattern_has_frame(a.in)) return run_sequence(a);
     if (a.temporal || !a.frames.empty()) {
         std::cerr << "md3render denoise: --temporal and --frames need a frame pattern ('shot.####.exr'), not '" << a.in
@@ -96,6 +99,10 @@ void add_denoise_command(CLI::App& root, std::vector<Command>& out) {
     app->add_option("--temporal-radius", args->temporal_radius,
                     "with --temporal: each neighbour frame's window is (2 R + 1)^2 pixels (default 1; 2 and 3 flicker "
                     "less and cost more, docs/denoiser.md)")
+        ->check(CLI::Range(1, 3));
+    app->add_option("--temporal-frames", args->temporal_frames,
+                    "with --temporal: the neighbour frames taken on each side (default 1: the previous and the next; "
+                    "2 flickers less on a turntable and costs more, docs/denoiser.md)")
         ->check(CLI::Range(1, 3));
     app->add_option("--preview", args->preview, "also write a PNG/JPEG preview of the denoised beauty");
     app->add_option("--exposure", args->exposure, "preview exposure in stops")->check(CLI::Range(-20.0f, 20.0f));

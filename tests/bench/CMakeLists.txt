@@ -15,3 +15,8 @@ target_link_libraries(bench_denoise PRIVATE md3r_denoise md3r_output)
 # one thread, against md3render's own ray rate (tests/bench/bench_limit.sh, docs/performance.md).
 add_executable(bench_limit bench_limit.cpp)
 target_link_libraries(bench_limit PRIVATE md3r_accel)
+
+# bench_flicker: frame-to-frame flicker on the static ground of a moving shot, from two seeds'
+# renders of the sequence (tests/bench/bench_flicker.sh, docs/denoiser.md).
+add_executable(bench_flicker bench_flicker.cpp)
+target_link_libraries(bench_flicker PRIVATE md3r_output)

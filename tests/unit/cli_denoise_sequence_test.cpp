@@ -157,3 +157,38 @@ TEST(CliDenoiseSequence, WiderTemporalRadiusTakesEffectAndFlickersLessThanPerFra
     EXPECT_EQ(bad.status, 2);
     EXPECT_NE(bad.err.find("--temporal-radius needs --temporal"), std::string::npos) << bad.err;
 }
+
+// --temporal-frames 2 takes the two frames on each side: the middle frame of five uses four
+// neighbours and its output changes; at the ends the frames that exist are used, the others named.
+// Without --temporal it is a usage error.
+TEST(CliDenoiseSequence, MoreTemporalFramesTakeEffect) {
+    MD3R_REQUIRE_BASEOA();
+    auto dir = test::scratch_dir("cli_denoise_frames");
+    for (int f = 1; f <= 5; ++f) {
+        auto r = test::run_command(exe() + " render " + bench_still() + " --res 48x27 --spp 4 --denoise --no-report" +
+                                   " --no-preview --set render.seed=" + std::to_string(f) + " --out " +
+                                   test::shell_quote(dir / ("s" + std::to_string(f) + ".####.exr")));
+        ASSERT_EQ(r.status, 0) << r.err;
+        fs::rename(dir / ("s" + std::to_string(f) + ".0001.exr"), dir / ("seq.000" + std::to_string(f) + ".exr"));
+    }
+    auto run = [&](const std::string& frames, const std::string& sub) {
+        return test::run_command(exe() + " denoise " + test::shell_quote(dir / "seq.####.exr") + " --frames 1-5" +
+                                 " --temporal --temporal-frames " + frames + " --threads 2 --out " +
+                                 test::shell_quote(dir / sub / "seq.####.exr"));
+    };
+    auto one = run("1", "f1"), two = run("2", "f2");
+    ASSERT_EQ(one.status, 0) << one.err;
+    ASSERT_EQ(two.status, 0) << two.err;
+    EXPECT_NE(two.out.find("(frame 3, 4 neighbour frame(s)"), std::string::npos) << two.out;
+    EXPECT_NE(two.out.find("(frame 1, 2 neighbour frame(s): frame 0 not on disk"), std::string::npos) << two.out;
+    EXPECT_NE(one.out.find("(frame 3, 2 neighbour frame(s)"), std::string::npos) << one.out;
+    const auto a = channel(dir / "f1" / "seq.0003.exr", "R"), b = channel(dir / "f2" / "seq.0003.exr", "R");
+    ASSERT_EQ(a.size(), b.size());
+    ASSERT_FALSE(a.empty());
+    EXPECT_NE(a, b) << "the further neighbours must change the output";
+    for (float v : b) ASSERT_TRUE(std::isfinite(v));
+    auto bad = test::run_command(exe() + " denoise " + test::shell_quote(dir / "seq.####.exr") +
+                                 " --temporal-frames 2 --out " + test::shell_quote(dir / "x.####.exr"));
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_NE(bad.err.find("--temporal-frames needs --temporal"), std::string::npos) << bad.err;
+}
