@@ -50,7 +50,9 @@ int run_sequence(const DenoiseArgs& a) {
 }
 
 int run_denoise(const DenoiseArgs& a) {
-    for (const auto& [given, name] : {std::pair{a.temporal_radius, "--temporal-radius"}, std::pair{a.temporal_frames, "--temporal-frames"}})
+    const std::pair<int, const char*> needs_temporal[] = {{a.temporal_radius, "--temporal-radius"},
+                                                          {a.temporal_frames, "--temporal-frames"}};
+    for (const auto& [given, name] : needs_temporal)
         if (given > 0 && !a.temporal) {
             std::cerr << "md3render denoise: " << name << " needs --temporal\n";
             return kExitUsage;
