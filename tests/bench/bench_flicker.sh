@@ -8,8 +8,8 @@
 # spp (the target: <= 1).
 #   tests/bench/bench_flicker.sh [BUILD_DIR]    (report also in BUILD_DIR/bench-flicker/report.md)
 # Environment: RES (default: the scene's own 480x360, ~50 minutes on 2 cores; RES=240x180 takes
-# ~15), FRAMES (1-48), SPP (16), REF_SPP (256), MIN_SPP (6), THRESHOLD (0.05 at 480x360, about 16
-# spp; 0.065 gives that at 240x180).
+# ~15), FRAMES (1-48), SPP (16), REF_SPP (256), MIN_SPP (6), THRESHOLD (0.047: 16.35 spp on average
+# at 480x360; 0.065 gives about 16 at 240x180).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 build="${1:-$root/build}"
@@ -17,7 +17,7 @@ build="${1:-$root/build}"
 flick="$build/tests/bench/bench_flicker"
 [ -x "$flick" ] || { echo "bench_flicker.sh: build bench_flicker first (make -C $build bench_flicker)" >&2; exit 1; }
 frames="${FRAMES:-1-48}"; spp="${SPP:-16}"; ref_spp="${REF_SPP:-256}"
-min_spp="${MIN_SPP:-6}"; threshold="${THRESHOLD:-0.05}"
+min_spp="${MIN_SPP:-6}"; threshold="${THRESHOLD:-0.047}"
 first="${frames%-*}"; last="${frames#*-}"
 out="$build/bench-flicker"; rm -rf "$out"; mkdir -p "$out"
 common=("$root/scenes/turntable.toml" ${RES:+--res "$RES"} --frames "$frames" --set ground.shadow_catcher=false
