@@ -88,6 +88,11 @@ void add_pair(const FrameImage& a, const FrameImage& a1, const FrameImage& b, co
     const std::vector<float>& fu = channel(a, "forward.u");
     const std::vector<float>& fv = channel(a, "forward.v");
     const char* rgb[3] = {"R", "G", "B"};
+    const std::vector<float>*pa[3], *pa1[3], *pb[3], *pb1[3];  // per channel: frame f and f + 1 of A and B
+    for (int c = 0; c < 3; ++c) {
+        const std::string name = prefix + rgb[c];
+        pa[c] = &channel(a, name), pa1[c] = &channel(a1, name), pb[c] = &channel(b, name), pb1[c] = &channel(b1, name);
+    }
     const std::vector<bool> shadow = shadowed(a, prefix, id);
     for (int y = 1; y + 1 < h; ++y)
         for (int x = 1; x + 1 < w; ++x) {
@@ -103,18 +108,16 @@ void add_pair(const FrameImage& a, const FrameImage& a1, const FrameImage& b, co
             if (id1[j] != id[i] || id1[j + 1] != id[i] || id1[j + w] != id[i] || id1[j + w + 1] != id[i]) continue;
             const float tx = qx - x0, ty = qy - y0;
             Tally& tt = t[shadow[i] ? 1 : 0];
+            auto at = [&](const std::vector<float>& v) {  // bilinear at (qx, qy)
+                const float top = v[j] + tx * (v[j + 1] - v[j]);
+                const float bottom = v[j + w] + tx * (v[j + w + 1] - v[j + w]);
+                return top + ty * (bottom - top);
+            };
             for (int c = 0; c < 3; ++c) {
-                const std::string name = prefix + rgb[c];
-                const std::vector<float> &pa = channel(a, name), &pa1 = channel(a1, name);
-                const std::vector<float> &pb = channel(b, name), &pb1 = channel(b1, name);
-                auto at = [&](const std::vector<float>& v) {
-                    const float top = v[j] + tx * (v[j + 1] - v[j]);
-                    const float bottom = v[j + w] + tx * (v[j + w + 1] - v[j + w]);
-                    return top + ty * (bottom - top);
-                };
-                const double da = static_cast<double>(at(pa1)) - pa[i], db = static_cast<double>(at(pb1)) - pb[i];
+                const double now_a = (*pa[c])[i], now_b = (*pb[c])[i];
+                const double da = at(*pa1[c]) - now_a, db = at(*pb1[c]) - now_b;
                 tt.flicker += (da - db) * (da - db);
-                tt.noise += (static_cast<double>(pa[i]) - pb[i]) * (static_cast<double>(pa[i]) - pb[i]);
+                tt.noise += (now_a - now_b) * (now_a - now_b);
             }
             ++tt.n;
         }
