@@ -30,6 +30,20 @@ fs::path render(const fs::path& dir, const std::string& name, const std::string&
     return dir / (name + ".0001.exr");
 }
 
+// A static shot's "sequence" dir/seq.0001.exr ... seq.000<count>.exr: bench-still rendered with
+// --denoise, frame f with seed f (different noise, the same image).
+bool render_seed_sequence(const fs::path& dir, int count, const std::string& res, int spp) {
+    for (int f = 1; f <= count; ++f) {
+        auto r = test::run_command(exe() + " render " + bench_still() + " --res " + res + " --spp " + std::to_string(spp) +
+                                   " --denoise --no-report --no-preview --set render.seed=" + std::to_string(f) +
+                                   " --out " + test::shell_quote(dir / ("s" + std::to_string(f) + ".####.exr")));
+        EXPECT_EQ(r.status, 0) << r.err;
+        if (r.status != 0) return false;
+        fs::rename(dir / ("s" + std::to_string(f) + ".0001.exr"), dir / ("seq.000" + std::to_string(f) + ".exr"));
+    }
+    return true;
+}
+
 test::CommandResult denoise(const fs::path& dir, const std::string& in, const std::string& frames) {
     return test::run_command(exe() + " denoise " + test::shell_quote(dir / in) + " --frames " + frames +
                              " --temporal --threads 2 --out " + test::shell_quote(dir / "dn" / in));
@@ -112,13 +126,7 @@ TEST(CliDenoiseSequence, WiderTemporalRadiusTakesEffectAndFlickersLessThanPerFra
     MD3R_REQUIRE_BASEOA();
     constexpr int kW = 128, kH = 72;
     auto dir = test::scratch_dir("cli_denoise_radius");
-    for (int f = 1; f <= 3; ++f) {
-        auto r = test::run_command(exe() + " render " + bench_still() + " --res 128x72 --spp 16 --denoise --no-report" +
-                                   " --no-preview --set render.seed=" + std::to_string(f) + " --out " +
-                                   test::shell_quote(dir / ("s" + std::to_string(f) + ".####.exr")));
-        ASSERT_EQ(r.status, 0) << r.err;
-        fs::rename(dir / ("s" + std::to_string(f) + ".0001.exr"), dir / ("seq.000" + std::to_string(f) + ".exr"));
-    }
+    ASSERT_TRUE(render_seed_sequence(dir, 3, "128x72", 16));
     auto flicker = [&](const std::string& radius) {  // radius "": the input frames, denoised one by one
         const fs::path out = radius.empty() ? dir : dir / ("r" + radius);
         if (!radius.empty()) {
@@ -164,13 +172,7 @@ TEST(CliDenoiseSequence, WiderTemporalRadiusTakesEffectAndFlickersLessThanPerFra
 TEST(CliDenoiseSequence, MoreTemporalFramesTakeEffect) {
     MD3R_REQUIRE_BASEOA();
     auto dir = test::scratch_dir("cli_denoise_frames");
-    for (int f = 1; f <= 5; ++f) {
-        auto r = test::run_command(exe() + " render " + bench_still() + " --res 48x27 --spp 4 --denoise --no-report" +
-                                   " --no-preview --set render.seed=" + std::to_string(f) + " --out " +
-                                   test::shell_quote(dir / ("s" + std::to_string(f) + ".####.exr")));
-        ASSERT_EQ(r.status, 0) << r.err;
-        fs::rename(dir / ("s" + std::to_string(f) + ".0001.exr"), dir / ("seq.000" + std::to_string(f) + ".exr"));
-    }
+    ASSERT_TRUE(render_seed_sequence(dir, 5, "48x27", 4));
     auto run = [&](const std::string& frames, const std::string& sub) {
         return test::run_command(exe() + " denoise " + test::shell_quote(dir / "seq.####.exr") + " --frames 1-5" +
                                  " --temporal --temporal-frames " + frames + " --threads 2 --out " +
