@@ -46,8 +46,8 @@ FrameImage load(const std::string& pattern, int frame) {
 
 const std::vector<float>& channel(const FrameImage& img, const std::string& name) {
     const OutputChannel* c = img.find(name);
-    if (!c) {
-        std::fprintf(stderr, "bench_flicker: missing channel '%s'\n", name.c_str());
+    if (!c || c->data.size() != static_cast<size_t>(img.width) * img.height) {
+        std::fprintf(stderr, "bench_flicker: %s channel '%s'\n", c ? "wrong size of" : "missing", name.c_str());
         std::exit(2);
     }
     return c->data;
@@ -83,6 +83,11 @@ std::vector<bool> shadowed(const FrameImage& a, const std::string& prefix, const
 void add_pair(const FrameImage& a, const FrameImage& a1, const FrameImage& b, const FrameImage& b1,
               const std::string& prefix, Tally (&t)[2]) {
     const int w = a.width, h = a.height;
+    for (const FrameImage* f : {&a1, &b, &b1})
+        if (f->width != w || f->height != h) {
+            std::fprintf(stderr, "bench_flicker: frames of different sizes (%dx%d and %dx%d)\n", w, h, f->width, f->height);
+            std::exit(2);
+        }
     const std::vector<float>& id = channel(a, "id.object");
     const std::vector<float>& id1 = channel(a1, "id.object");
     const std::vector<float>& fu = channel(a, "forward.u");
