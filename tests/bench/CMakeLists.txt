@@ -19,4 +19,4 @@ target_link_libraries(bench_limit PRIVATE md3r_accel)
 # bench_flicker: frame-to-frame flicker on the static ground of a moving shot, from two seeds'
 # renders of the sequence (tests/bench/bench_flicker.sh, docs/denoiser.md).
 add_executable(bench_flicker bench_flicker.cpp)
-target_link_libraries(bench_flicker PRIVATE md3r_output)
+target_link_libraries(bench_flicker PRIVATE md3r_farm md3r_output)

@@ -11,7 +11,7 @@
 // sequences are measured on the same pixels. A pixel counts when it and its 3x3 in frame f, and the
 // four bilinear taps in frame f+1, all show the same static surface (the ground or a prop; not a
 // character, not the sky): the ground away from silhouettes, the horizon and disocclusions.
-//   bench_flicker A.####.exr B.####.exr FIRST LAST [--prefix noisy.]
+//   bench_flicker A.####.exr B.####.exr FIRST LAST [--prefix noisy.]   (patterns: #### or %04d)
 // --prefix: the colour channels read (default "": R,G,B; "noisy." the raw beauty of a --denoise frame).
 #include <algorithm>
 #include <cmath>
@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "renderer/farm/frame_pattern.h"
 #include "renderer/output/exr_writer.h"
 
 using namespace md3r;
@@ -27,16 +28,12 @@ using namespace md3r;
 namespace {
 
 FrameImage load(const std::string& pattern, int frame) {
-    std::string path = pattern;
-    const size_t at = path.find("####");
-    if (at == std::string::npos) {
-        std::fprintf(stderr, "bench_flicker: pattern '%s' has no ####\n", pattern.c_str());
+    auto path = expand_frame_pattern(pattern, frame);
+    if (!path || !pattern_has_frame(pattern)) {
+        std::fprintf(stderr, "bench_flicker: '%s' is not a frame pattern (#### or %%04d)\n", pattern.c_str());
         std::exit(2);
     }
-    char num[16];
-    std::snprintf(num, sizeof num, "%04d", frame);
-    path.replace(at, 4, num);
-    auto img = read_exr(path);
+    auto img = read_exr(*path);
     if (!img) {
         std::fprintf(stderr, "%s\n", img.error().str().c_str());
         std::exit(2);

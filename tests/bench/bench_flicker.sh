@@ -50,8 +50,7 @@ report="$out/report.md"
   row() {  # NAME SPP LINE
     awk -v n="$1" -v spp="$2" -v r="$ref_flicker" \
       -v f="$(echo "$3" | after "static ground: flicker")" -v no="$(echo "$3" | after "per-frame noise")" \
-      -v lit="$(echo "$3" | sed -n 's/.*lit [0-9]*: flicker \([0-9.]*\).*/\1/p')" \
-      -v sh="$(echo "$3" | sed -n 's/.*shadows [0-9]*: flicker \([0-9.]*\).*/\1/p')" \
+      -v lit="$(echo "$3" | after "lit [0-9]*: flicker")" -v sh="$(echo "$3" | after "shadows [0-9]*: flicker")" \
       'BEGIN {printf "| %s | %s | %.5f | %.2f | %.5f | %.5f | %.5f |\n", n, spp, f, f / r, lit, sh, no}'
   }
   row "raw, uniform $spp spp" "$spp" "$(measure uniform noisy.)"
